@@ -11,3 +11,15 @@ set_target_properties(fe_demo_materials PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Bend-radius measurement (circle fits, arc selection) and the springback reference.
 add_subdirectory(measure)
+
+# Contact kernels (rigid tool surfaces, deformable quadratic master segments) with the friction
+# law taken through the public C API only, as an outside FE code does. No deal.II.
+file(GLOB FE_CONTACT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/contact/src/*.cpp)
+add_library(fe_demo_contact STATIC ${FE_CONTACT_SOURCES})
+target_include_directories(fe_demo_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/contact/include)
+# friction_law_model for InputError/NumericalError only: PUBLIC because the kernels document
+# those exceptions and callers catch them. The law itself comes from static_friction_plugin.
+target_link_libraries(fe_demo_contact
+  PUBLIC Eigen3::Eigen static_friction_plugin friction_law_model
+  PRIVATE nlohmann_json::nlohmann_json project_warnings)
+set_target_properties(fe_demo_contact PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -46,6 +46,13 @@ add_executable(fe_materials_tests ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/materials_
 target_link_libraries(fe_materials_tests PRIVATE fe_demo_materials GTest::gtest_main project_warnings)
 gtest_discover_tests(fe_materials_tests DISCOVERY_TIMEOUT 60)
 
+# fe_demo/contact: rigid and segment contact kernels, friction through the C API (no deal.II).
+file(GLOB FE_CONTACT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/contact*_test.cpp)
+add_executable(fe_contact_tests ${FE_CONTACT_TEST_SOURCES})
+target_link_libraries(fe_contact_tests PRIVATE fe_demo_contact GTest::gtest_main project_warnings)
+target_compile_definitions(fe_contact_tests PRIVATE LAWS_DIR="${FRICTION_LAW_LAWS_DIR}")
+gtest_discover_tests(fe_contact_tests DISCOVERY_TIMEOUT 60)
+
 # fe_demo/measure: circle fits, arc selection, bending reference and the gmsh sources (no deal.II).
 add_executable(fe_measure_tests ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/measure_test.cpp)
 target_link_libraries(fe_measure_tests PRIVATE fe_demo_measure GTest::gtest_main project_warnings)
