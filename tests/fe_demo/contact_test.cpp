@@ -186,6 +186,9 @@ TEST(FeContactSurface, CylinderAndPlane) {
 TEST(FeContactSurface, ACircleCentreHasNoNormal) {
   const fc::CylinderSurface roller{{0.02, -0.01}, 4e-3};
   EXPECT_THROW(fc::closest_point(roller, Vec2<double>{0.02, -0.01}), friction_law::NumericalError);
+  EXPECT_THROW(fc::closest_point(punch, Vec2<double>{std::nan(""), 0.0}), friction_law::InputError);
+  EXPECT_THROW(fc::closest_point(fc::PlaneSurface{0.0}, Vec2<double>{0.0, INFINITY}), friction_law::InputError);
+  EXPECT_THROW(fc::closest_point(roller, Vec2<double>{1e308, 1e308}), friction_law::NumericalError);
   EXPECT_THROW(fc::validate(fc::PunchSurface{0.0, 0.0}), friction_law::InputError);
   EXPECT_THROW(fc::validate(fc::CylinderSurface{{0.0, std::nan("")}, 1.0}), friction_law::InputError);
 }

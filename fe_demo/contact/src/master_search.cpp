@@ -1,6 +1,6 @@
 #include "fe_demo/contact/master_search.hpp"
 
-#include "fe_demo/contact/quadratic_segment.hpp"
+#include "quadratic_segment.hpp"
 #include "friction_law/model/input_error.hpp"
 
 #include <cmath>

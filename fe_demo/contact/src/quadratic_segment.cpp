@@ -1,4 +1,4 @@
-#include "fe_demo/contact/quadratic_segment.hpp"
+#include "quadratic_segment.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -33,4 +33,15 @@ void throw_at_circle_centre(const Eigen::Vector2d& centre, double radius) {
       friction_law::format_number(radius) + " m: the normal is undefined (penetration of a whole radius)");
 }
 
+void require_finite_point(double x, double y) {
+  require_finite("contact point x (m)", x);
+  require_finite("contact point y (m)", y);
+}
+
+void require_finite_gap(double gap) {
+  if (!std::isfinite(gap))
+    throw friction_law::NumericalError("rigid surface: the gap overflowed (" + friction_law::format_number(gap) +
+                                       " m); the point lies impossibly far from the tool");
+}
+
 } // namespace fe_demo::contact

@@ -19,6 +19,9 @@ struct MasterSegmentHit {
 // tolerance at the ends, so a point over a shared node is not lost between two segments),
 // the one with the smallest |gap|. Segments whose projection fails are skipped. Throws
 // friction_law::InputError for a non-finite x_s.
+// At a convex kink between two faces (Q2 faces meet with C0 continuity only) a point outside
+// the master in the wedge between the two end normals projects beyond both segments and is
+// reported as -1 (not in contact); such a point is never deeper than the kink's node itself.
 MasterSegmentHit find_master_segment(const Eigen::Vector2d& x_s, std::span<const NodeTriple> segments);
 
 } // namespace fe_demo::contact

@@ -24,7 +24,9 @@ struct RigidContactInput {
   Eigen::Vector2d x;               // current position of the body point [m]
   Eigen::Vector2d x_start;         // its position at the start of the increment [m]
   Eigen::Vector2d rigid_increment; // displacement of the rigid surface over the increment [m]
-  double weight;                   // reference length * quadrature weight [m] (per unit thickness), > 0
+  double weight;                   // reference length * quadrature weight [m] (per unit thickness), > 0;
+                                   // a constant of the point (not differentiated): p is the force per
+                                   // reference length, so pass a reference-configuration weight
   double penalty;                  // epsilon_N [Pa/m], > 0
 };
 

@@ -49,6 +49,20 @@ void validate(const PlaneSurface& s);
 
 // A point at the centre of a circle has no normal: friction_law::NumericalError.
 [[noreturn]] void throw_at_circle_centre(const Eigen::Vector2d& centre, double radius);
+// friction_law::InputError for a non-finite point.
+void require_finite_point(double x, double y);
+// friction_law::NumericalError for a gap that overflowed (a point near 1e308 m).
+void require_finite_gap(double gap);
+
+template <Scalar T>
+SurfacePoint<T> checked(const SurfacePoint<T>& p) {
+  require_finite_gap(value_of(p.gap));
+  return p;
+}
+
+// closest_point(surface, x) below: throws friction_law::InputError for a non-finite x and
+// friction_law::NumericalError at a circle's centre or for an overflowing gap. The surface's
+// parameters are checked by validate(), which the contact kernels call.
 
 template <Scalar T>
 Vec2<T> contact_tangent(const Vec2<T>& normal) {
@@ -58,11 +72,12 @@ Vec2<T> contact_tangent(const Vec2<T>& normal) {
 // Body outside the circle (centre c, radius R): g = |x - c| - R, n = (x - c)/|x - c|.
 template <Scalar T>
 SurfacePoint<T> closest_point_on_circle(const Vec2<double>& centre, double radius, const Vec2<T>& x) {
+  require_finite_point(value_of(x.x), value_of(x.y));
   const Vec2<T> d = x - centre;
   const T r = norm(d);
   if (!(value_of(r) > 0.0)) throw_at_circle_centre(to_eigen(centre), radius);
   const Vec2<T> n = d / r;
-  return {r - radius, n, contact_tangent(n)};
+  return checked(SurfacePoint<T>{r - radius, n, contact_tangent(n)});
 }
 
 template <Scalar T>
@@ -72,8 +87,9 @@ SurfacePoint<T> closest_point(const CylinderSurface& s, const Vec2<T>& x) {
 
 template <Scalar T>
 SurfacePoint<T> closest_point(const PlaneSurface& s, const Vec2<T>& x) {
+  require_finite_point(value_of(x.x), value_of(x.y));
   const Vec2<T> n{T{0.0}, T{1.0}};
-  return {x.y - s.y, n, contact_tangent(n)};
+  return checked(SurfacePoint<T>{x.y - s.y, n, contact_tangent(n)});
 }
 
 // Below the nose centre (y <= centre_y) the closest point is on the circle; above it, on the
@@ -82,9 +98,10 @@ SurfacePoint<T> closest_point(const PlaneSurface& s, const Vec2<T>& x) {
 // jumps, as the curvature of the surface does).
 template <Scalar T>
 SurfacePoint<T> closest_point(const PunchSurface& s, const Vec2<T>& x) {
+  require_finite_point(value_of(x.x), value_of(x.y));
   if (value_of(x.y) <= s.centre_y()) return closest_point_on_circle({0.0, s.centre_y()}, s.nose_radius, x);
   const Vec2<T> n{T{1.0}, T{0.0}};
-  return {x.x - s.nose_radius, n, contact_tangent(n)};
+  return checked(SurfacePoint<T>{x.x - s.nose_radius, n, contact_tangent(n)});
 }
 
 } // namespace fe_demo::contact

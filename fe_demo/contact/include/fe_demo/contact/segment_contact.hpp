@@ -1,6 +1,14 @@
 #pragma once
 // Penalty contact with friction of one slave quadrature point against a deformable quadratic
-// master segment (quadratic_segment.hpp for the node order and the master normal).
+// master segment.
+//
+// Segments are faces of Q2 elements: quadratic curves through 3 nodes ordered (start, end,
+// mid), as deal.II orders a face's support points (two vertices, then the line's midpoint),
+// with xi in [0, 1] and N0 = (1 - xi)(1 - 2 xi), N1 = xi (2 xi - 1), N2 = 4 xi (1 - xi).
+// Master normal n = (-t_y, t_x)/|t| with t = dx_m/dxi (t turned counter-clockwise); unit
+// tangent t/|t| = (n_y, -n_x), the convention of the rigid surfaces. The caller orders start and
+// end so that n points out of the master body: deal.II's face vertex order is not oriented, so
+// compare with FEFaceValues::normal_vector (or walk the boundary clockwise) and swap if needed.
 //
 //   slave point  x_s = sum_a N_a(xi_s) y_a (slave face nodes, xi_s fixed: a quadrature point);
 //   projection   xi_m: (x_s - x_m(xi_m)) . x_m'(xi_m) = 0, Newton in doubles, then two Newton
@@ -14,6 +22,8 @@
 //                stores S(xi_m) as the point where the slave first touched.
 //   forces       F = w (p n - tau t); slave node a gets N_a(xi_s) F, master node b gets
 //                -N_b(xi_m) F (action-reaction: the forces sum to zero).
+// The integral is taken on the slave side only (one pass): integrate over the slave faces, not
+// over both sides, or the contact force is counted twice.
 // Degrees of freedom, in the order of `force` and `dforce_du`: slave nodes start, end, mid,
 // each (x, y), then the master nodes start, end, mid, each (x, y); they are the current node
 // coordinates, so d/du = d/dy (current = reference + displacement).
@@ -41,12 +51,14 @@ double reference_chord_length(const NodeTriple& reference_nodes);
 struct SegmentContactInput {
   NodeTriple slave_nodes;            // current [m]
   double slave_xi;                   // xi_s of the quadrature point, in [0, 1]
-  NodeTriple master_nodes;           // current [m]; ordered so that n points out of the master
+  NodeTriple master_nodes;           // current [m]; start and end ordered so that n = (-t_y, t_x)/|t|,
+                                     // t = dx_m/dxi, points out of the master body
   NodeTriple master_reference_nodes; // reference [m]
   double master_reference_offset;    // S at xi = 0 [m]
   int master_segment;                // the caller's index of the master segment (stored in trial)
   double master_xi_guess;            // start of the projection (find_master_segment's xi)
-  double weight;                     // reference length * quadrature weight [m] (slave side), > 0
+  double weight;                     // reference length * quadrature weight [m] (slave side), > 0;
+                                     // constant (not differentiated): a reference-configuration weight
   double penalty;                    // epsilon_N [Pa/m], > 0
 };
 

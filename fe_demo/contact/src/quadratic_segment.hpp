@@ -5,6 +5,8 @@
 //   N0 = (1 - xi)(1 - 2 xi),  N1 = xi (2 xi - 1),  N2 = 4 xi (1 - xi).
 // The curve is templated on the scalars of the parameter and of the nodes, so that the
 // projection can be differentiated with respect to both.
+// A private header of fe_demo_contact: plain polynomial arithmetic (NaN in, NaN out); the
+// public kernels validate their input and check their results.
 #include "fe_demo/contact/vec2.hpp"
 
 #include <array>
