@@ -23,3 +23,15 @@ target_link_libraries(fe_demo_contact
   PUBLIC Eigen3::Eigen static_friction_plugin friction_law_model
   PRIVATE nlohmann_json::nlohmann_json project_warnings)
 set_target_properties(fe_demo_contact PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The deal.II program. deal.II comes from Debian's libdeal.ii-dev (scripts/setup.sh installs it).
+# One interface target carries it: the release library and its include folders as SYSTEM
+# includes, so deal.II's own headers are not held to this project's warning flags.
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
+  include(${DEAL_II_TARGET_CONFIG})  # the imported library with its own link dependencies
+endif()
+add_library(dealii_release INTERFACE)
+target_link_libraries(dealii_release INTERFACE ${DEAL_II_TARGET_RELEASE})
+target_include_directories(dealii_release SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+add_subdirectory(solver)

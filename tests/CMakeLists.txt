@@ -58,3 +58,12 @@ add_executable(fe_measure_tests ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/measure_test
 target_link_libraries(fe_measure_tests PRIVATE fe_demo_measure GTest::gtest_main project_warnings)
 target_compile_definitions(fe_measure_tests PRIVATE MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
 gtest_discover_tests(fe_measure_tests DISCOVERY_TIMEOUT 60)
+
+# The deal.II solver of the demo: scene files, mesh checks, and small FE problems run in-process
+# (patch test, Newton failure). The verification scenes run the fe-demo program (fe_verification).
+file(GLOB FE_SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/solver_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/scene_test.cpp)
+add_executable(fe_solver_tests ${FE_SOLVER_TEST_SOURCES})
+target_link_libraries(fe_solver_tests PRIVATE fe_demo_solver GTest::gtest_main project_warnings)
+target_compile_definitions(fe_solver_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fe_solver_tests DISCOVERY_TIMEOUT 120)

@@ -1,0 +1,156 @@
+// Contact forces and their tangent: Gauss points of the contact faces against the rigid tool
+// (rigid_contact.hpp) and, for the strip-pad pair, slave Gauss points against the master's
+// quadratic faces (segment_contact.hpp). Forces act on the bodies, so they enter the residual
+// R = f_int - f_contact with a minus sign, and the tangent with -df/du.
+#include "fe_demo/contact/master_search.hpp"
+#include "fe_demo/contact/segment_contact.hpp"
+#include "fe_demo/solver/problem.hpp"
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <variant>
+
+namespace fe_demo::solver {
+namespace {
+
+// Quadratic shape functions of a face, nodes ordered start, end, mid; xi in [0, 1].
+std::array<double, 3> face_shape(double xi) {
+  return {(1 - xi) * (1 - 2 * xi), xi * (2 * xi - 1), 4 * xi * (1 - xi)};
+}
+
+using Tool = std::variant<contact::PunchSurface, contact::CylinderSurface, contact::PlaneSurface>;
+
+Tool current_tool(const ToolScene& tool, const Eigen::Vector2d& displacement) {
+  const Eigen::Vector2d p = Eigen::Vector2d(tool.position[0], tool.position[1]) + displacement;
+  switch (tool.shape) {
+    case ToolShape::punch: return contact::PunchSurface{tool.radius, p.y()};
+    case ToolShape::cylinder: return contact::CylinderSurface{p, tool.radius};
+    default: return contact::PlaneSurface{p.y()};
+  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> ContactProblem::current_nodes(const ContactFace& f, const dealii::Vector<double>& u) const {
+  std::vector<Eigen::Vector2d> x(3);
+  for (unsigned a = 0; a < 3; ++a) x[a] = f.reference_nodes[a] + Eigen::Vector2d(u(f.dofs[2 * a]), u(f.dofs[2 * a + 1]));
+  return x;
+}
+
+void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
+  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, with_matrix);
+  if (!slave_points_.empty()) assemble_deformable_contact(u, with_matrix);
+}
+
+void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
+  const Tool tool = current_tool(scene_.tool, load.tool_displacement);
+  const Eigen::Vector2d rigid_increment = load.tool_displacement - committed_load_.tool_displacement;
+  const contact::FrictionSettings frictionless{};
+  dealii::FullMatrix<double> k(6, 6);
+  dealii::Vector<double> r(6);
+  for (auto& p : rigid_points_) {
+    const ContactFace& face = rigid_faces_[p.face];
+    const auto x = current_nodes(face, u);
+    const auto x0 = current_nodes(face, committed_solution_);
+    const auto N = face_shape(face_quadrature_.point(p.q)[0]);
+    contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
+                                  scene_.rigid_contact.penalty};
+    for (unsigned a = 0; a < 3; ++a) {
+      in.x += N[a] * x[a];
+      in.x_start += N[a] * x0[a];
+    }
+    const auto& friction = p.frictional ? rigid_friction_.settings : frictionless;
+    const auto res = std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
+    p.trial = res.trial;
+    p.gap = res.gap;
+    p.pressure = res.pressure;
+    p.traction = res.traction;
+    p.mu = res.mu;
+    p.law_status = res.law_status;
+    p.active = res.active;
+    p.position = in.x;
+    p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
+    if (!res.active) continue;
+    contact_on_body_ += res.force;
+    k = 0;
+    for (unsigned a = 0; a < 3; ++a)
+      for (unsigned c = 0; c < 2; ++c) {
+        r(2 * a + c) = -N[a] * res.force(c);
+        contact_force_(face.dofs[2 * a + c]) += N[a] * res.force(c);
+        for (unsigned b = 0; b < 3; ++b)
+          for (unsigned d = 0; d < 2; ++d) k(2 * a + c, 2 * b + d) = -N[a] * N[b] * res.dforce_dx(c, d);
+      }
+    if (with_matrix)
+      constraints_.distribute_local_to_global(k, r, face.dofs, matrix_, residual_);
+    else
+      constraints_.distribute_local_to_global(r, face.dofs, residual_);
+  }
+}
+
+void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, bool with_matrix) {
+  std::vector<contact::NodeTriple> segments;
+  segments.reserve(master_faces_.size());
+  for (const auto& f : master_faces_) {
+    const auto x = current_nodes(f, u);
+    segments.push_back({x[0], x[1], x[2]});
+  }
+  dealii::FullMatrix<double> k(12, 12);
+  dealii::Vector<double> r(12);
+  std::vector<dealii::types::global_dof_index> dofs(12);
+  for (auto& p : slave_points_) {
+    const ContactFace& face = slave_faces_[p.face];
+    const auto xs = current_nodes(face, u);
+    const double xi = face_quadrature_.point(p.q)[0];
+    const auto N = face_shape(xi);
+    p.position = N[0] * xs[0] + N[1] * xs[1] + N[2] * xs[2];
+    p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
+    const auto hit = contact::find_master_segment(p.position, segments);
+    if (hit.index < 0) {  // beyond the master's ends: open, spring released
+      p.trial = contact::released(p.committed);
+      p.active = false;
+      p.gap = hit.gap;
+      p.pressure = p.traction = p.mu = 0.0;
+      continue;
+    }
+    const ContactFace& master = master_faces_[static_cast<unsigned>(hit.index)];
+    const contact::SegmentContactInput in{{xs[0], xs[1], xs[2]},
+                                          xi,
+                                          segments[static_cast<unsigned>(hit.index)],
+                                          {master.reference_nodes[0], master.reference_nodes[1], master.reference_nodes[2]},
+                                          master.arc_offset,
+                                          hit.index,
+                                          hit.xi,
+                                          p.weight,
+                                          scene_.deformable_contact.penalty};
+    const auto res = contact::segment_contact_point(in, deformable_friction_.settings, p.committed);
+    p.trial = res.trial;
+    p.gap = res.gap;
+    p.pressure = res.pressure;
+    p.traction = res.traction;
+    p.mu = res.mu;
+    p.law_status = res.law_status;
+    p.active = res.active;
+    if (!res.active) continue;
+    for (unsigned i = 0; i < 6; ++i) {
+      dofs[i] = face.dofs[i];
+      dofs[6 + i] = master.dofs[i];
+    }
+    for (unsigned i = 0; i < 12; ++i) {
+      r(i) = -res.force[i];
+      contact_force_(dofs[i]) += res.force[i];
+      for (unsigned j = 0; j < 12; ++j) k(i, j) = -res.dforce_du(i, j);
+    }
+    if (with_matrix)
+      constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
+    else
+      constraints_.distribute_local_to_global(r, dofs, residual_);
+  }
+}
+
+// While releasing, the contact forces of the end of loading act as dead loads scaled down to 0.
+void ContactProblem::assemble_release_forces(const LoadState& load) {
+  for (unsigned i = 0; i < residual_.size(); ++i)
+    if (!constraints_.is_constrained(i)) residual_(i) -= load.release_fraction * frozen_contact_force_(i);
+}
+
+}  // namespace fe_demo::solver

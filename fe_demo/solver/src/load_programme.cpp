@@ -1,0 +1,200 @@
+// The load programme of a scene: stages of equal steps with automatic cut-back, the release of
+// the strip for springback, progress with an ETA on stderr, and what each step reports.
+#include "fe_demo/solver/mesh.hpp"
+#include "fe_demo/solver/problem.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace fe_demo::solver {
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
+  LoadState l = b;
+  l.tool_displacement = a.tool_displacement + s * (b.tool_displacement - a.tool_displacement);
+  l.boundary_displacement = a.boundary_displacement + s * (b.boundary_displacement - a.boundary_displacement);
+  l.release_fraction = a.release_fraction + s * (b.release_fraction - a.release_fraction);
+  return l;
+}
+
+}  // namespace
+
+void ContactProblem::report_progress(unsigned stage, double fraction, unsigned iterations) const {
+  const double elapsed = now() - start_time_;
+  const double done = static_cast<double>(step_count_) / std::max(1u, total_steps_);
+  const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
+  std::fprintf(stderr, "\r[%s] stage %u %5.1f %%  step %u  Newton %2u  elapsed %5.0f s  ETA %5.0f s ", scene_.name.c_str(),
+               stage, 100.0 * fraction, step_count_, iterations, elapsed, std::max(0.0, eta));
+}
+
+// Steps from `from` to `to` in `steps` equal parts; a step that fails is halved (up to
+// max_cutbacks times) and the step size grows back after two successes.
+bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsigned stage) {
+  // By value: `from` is often committed_load_ itself, which every converged step moves.
+  const double nominal = 1.0 / steps;
+  double done = 0.0, h = nominal, previous_step = 0.0;
+  unsigned level = 0, successes = 0;
+  while (done < 1.0 - 1e-12) {
+    const double step = std::min(h, 1.0 - done);
+    predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
+    const LoadState target = interpolate(from, to, done + step);
+    const StepReport rep = solve_step(target);
+    if (!rep.converged) {
+      solution_ = committed_solution_;
+      if (++level > scene_.max_cutbacks) {
+        last_failure_ = "stage " + std::to_string(stage) + " at " + std::to_string(100.0 * done) +
+                        " %: step failed after " + std::to_string(scene_.max_cutbacks) + " cut-backs: " + rep.failure;
+        return false;
+      }
+      std::fprintf(stderr, "\n[%s] cut-back %u: %s\n", scene_.name.c_str(), level, rep.failure.c_str());
+      h *= 0.5;
+      successes = 0;
+      previous_step = 0.0;  // a failed step: no predictor for its retry
+      continue;
+    }
+    commit_step();
+    committed_load_ = target;
+    done += step;
+    previous_step = step;
+    total_iterations_ += rep.iterations;
+    summarise_step(stage, stage - 1 + done, target, rep.iterations);
+    if (scene_.output_every > 0 && step_count_ % scene_.output_every == 0) write_vtu("step_" + std::to_string(step_count_));
+    report_progress(stage, done, rep.iterations);
+    if (level > 0 && ++successes >= 2) {
+      h = std::min(nominal, 2.0 * h);
+      --level;
+      successes = 0;
+    }
+  }
+  return true;
+}
+
+void ContactProblem::summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations) {
+  StepSummary s;
+  s.step = ++step_count_;
+  s.stage = stage;
+  s.time = time;
+  s.load = load;
+  s.iterations = iterations;
+  s.tool_force = -contact_on_body_;
+  for (const auto& [dof, kind] : fixed_dofs_)
+    if (kind > 0) s.drive_force(kind - 1) += internal_force_(dof);
+  for (const auto* points : {&rigid_points_, &slave_points_})
+    for (const auto& p : *points) {
+      if (!p.active) continue;
+      ++s.active_points;
+      if (p.trial.slip.sliding) ++s.sliding_points;
+      s.p_max = std::max(s.p_max, p.pressure);
+      s.max_penetration_ratio = std::max(s.max_penetration_ratio, -p.gap / p.element_size);
+    }
+  history_.push_back(s);
+}
+
+// The loaded state's numbers: radius of the strip mid-line and the strip-pad pressures (the
+// rigid pair's when the scene has no deformable pair).
+void ContactProblem::measure_loaded_state() {
+  loaded_summary_ = history_.back();
+  loaded_midline_ = strip_midline();
+  loaded_radius_ = formed_radius(loaded_midline_);
+  const auto& points = slave_points_.empty() ? rigid_points_ : slave_points_;
+  double area = 0.0, force = 0.0, mu_sum = 0.0;
+  unsigned mu_count = 0;
+  for (const auto& p : points) {
+    if (!p.active) continue;
+    area += p.weight;
+    force += p.pressure * p.weight;
+    if (p.mu > 0) {
+      mu_sum += p.mu;
+      ++mu_count;
+    }
+  }
+  loaded_p_mean_ = area > 0 ? force / area : 0.0;
+  loaded_mu_mean_ = mu_count > 0 ? mu_sum / mu_count : 0.0;
+}
+
+// For springback the pad is frozen (all its dofs held), the strip's vertical rigid motion is
+// held at one mid-line node on the symmetry axis, and the contact forces of the end of loading
+// become dead loads that the release steps scale down to zero.
+void ContactProblem::freeze_for_release() {
+  frozen_contact_force_ = contact_force_;
+  std::vector<dealii::types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+  dealii::types::global_dof_index pin = dealii::numbers::invalid_dof_index;
+  double best = 1e300;
+  const double y_mid = 0.5 * (strip_bottom_y_ + strip_top_y_);
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    cell->get_dof_indices(dofs);
+    for (unsigned i = 0; i < dofs.size(); ++i) {
+      if (cell->material_id() == pad_material) {
+        constraints_.add_line(dofs[i]);
+        continue;
+      }
+      const auto& X = support_points_[dofs[i]];
+      const double d = std::abs(X[0]) + std::abs(X[1] - y_mid);
+      if (fe_.system_to_component_index(i).first == 1 && d < best) {
+        best = d;
+        pin = dofs[i];
+      }
+    }
+  }
+  constraints_.add_line(pin);
+  constraints_.close();
+}
+
+bool ContactProblem::release_strip() {
+  freeze_for_release();
+  LoadState from = committed_load_, to = committed_load_;
+  from.releasing = to.releasing = true;
+  from.release_fraction = 1.0;
+  to.release_fraction = 0.0;
+  return advance(from, to, scene_.release_steps, static_cast<unsigned>(scene_.stages.size()) + 1);
+}
+
+int ContactProblem::run() {
+  start_time_ = now();
+  std::filesystem::create_directories(scene_.output_directory + "/vtu");
+  for (const auto& s : scene_.stages) total_steps_ += s.steps;
+  if (scene_.release) total_steps_ += scene_.release_steps;
+  committed_load_ = LoadState{};
+  write_vtu("initial");
+  unsigned index = 0;
+  for (const auto& stage : scene_.stages) {
+    ++index;
+    LoadState to = committed_load_;
+    to.tool_displacement = Eigen::Vector2d(stage.tool_displacement[0], stage.tool_displacement[1]);
+    to.boundary_displacement = Eigen::Vector2d(stage.boundary_displacement[0], stage.boundary_displacement[1]);
+    if (!advance(committed_load_, to, stage.steps, index)) return stop_with_failure(now() - start_time_);
+    write_vtu("stage_" + std::to_string(index));
+    write_contact_points("stage_" + std::to_string(index));
+  }
+  measure_loaded_state();
+  if (scene_.release) {
+    if (!release_strip()) return stop_with_failure(now() - start_time_);
+    springback_midline_ = strip_midline();
+    springback_radius_ = formed_radius(springback_midline_);
+    write_vtu("springback");
+  }
+  std::fprintf(stderr, "\n");
+  write_history();
+  write_run_summary(true, now() - start_time_, "");
+  return 0;
+}
+
+// The last converged state is written (VTU, history, run.json with completed = false) before
+// the run stops, so the user can see where and why.
+int ContactProblem::stop_with_failure(double wall_time) {
+  solution_ = committed_solution_;
+  write_vtu("last_converged");
+  write_history();
+  write_run_summary(false, wall_time, last_failure_);
+  std::fprintf(stderr, "\n[%s] stopped: %s; last converged state written to %s\n", scene_.name.c_str(),
+               last_failure_.c_str(), scene_.output_directory.c_str());
+  return 3;
+}
+
+}  // namespace fe_demo::solver

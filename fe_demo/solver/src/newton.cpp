@@ -1,0 +1,114 @@
+// Newton-Raphson for one load step: consistent tangent of bulk and contact, UMFPACK for the
+// unsymmetric system, backtracking line search on the residual norm. A step that fails (no
+// convergence, an inverted element, a refused friction update) reports why and leaves the
+// committed state untouched, so the caller can cut the step and redo it.
+#include "fe_demo/solver/problem.hpp"
+
+#include <deal.II/lac/sparse_direct.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+namespace fe_demo::solver {
+
+void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
+  if (with_matrix) matrix_ = 0;
+  residual_ = 0;
+  internal_force_ = 0;
+  contact_force_ = 0;
+  contact_on_body_.setZero();
+  assemble_bulk(u, with_matrix);
+  if (load.releasing)
+    assemble_release_forces(load);
+  else
+    assemble_contact(u, load, with_matrix);
+}
+
+double ContactProblem::residual_norm() const { return residual_.l2_norm(); }
+
+void ContactProblem::apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const {
+  // kind 0: fixed at zero; 1 + c: driven in component c.
+  for (const auto& [dof, kind] : fixed_dofs_) u(dof) = kind == 0 ? 0.0 : load.boundary_displacement(kind - 1);
+}
+
+StepReport ContactProblem::solve_step(const LoadState& load) {
+  StepReport rep;
+  // Predictor: the last converged increment, scaled to this step, when the step continues in
+  // the same direction; it starts Newton near the new contact set instead of at the old one.
+  solution_ = committed_solution_;
+  solution_.add(predictor_scale_, last_increment_);
+  apply_prescribed(solution_, load);
+  dealii::Vector<double> du(solution_.size()), trial(solution_.size());
+  try {
+    assemble(solution_, load, true);
+    for (rep.iterations = 0; rep.iterations <= scene_.max_newton_iterations; ++rep.iterations) {
+      rep.residual = residual_norm();
+      const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
+      if (!std::isfinite(rep.residual)) {
+        rep.failure = "the residual is not finite";
+        return rep;
+      }
+      if (verbose_) std::fprintf(stderr, "\n  Newton %u: |R| = %.3e (reference %.3e)", rep.iterations, rep.residual, reference);
+      if (rep.residual <= scene_.residual_tolerance * std::max(reference, 1e-9)) {
+        rep.converged = true;
+        return rep;
+      }
+      if (rep.iterations == scene_.max_newton_iterations) break;
+      const auto t_solve = std::chrono::steady_clock::now();
+      dealii::SparseDirectUMFPACK direct;
+      direct.initialize(matrix_);
+      du = residual_;
+      direct.solve(du);
+      if (verbose_)
+        std::fprintf(stderr, "  (solve %.3f s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count());
+      du *= -1.0;
+      constraints_.distribute(du);
+      // Full step first, with the tangent (usually accepted, then reused); halve on failure.
+      const double r0 = rep.residual;
+      double alpha = 1.0;
+      bool have_matrix = true;
+      for (unsigned ls = 0;; ++ls) {
+        trial = solution_;
+        trial.add(alpha, du);
+        try {
+          assemble(trial, load, have_matrix);
+        } catch (const std::exception&) {
+          if (!scene_.line_search || ls >= 5) throw;
+          alpha *= 0.5;
+          have_matrix = false;
+          continue;
+        }
+        const double r = residual_norm();
+        if (!scene_.line_search || r < (1.0 - 1e-4 * alpha) * r0 || ls >= 5) break;
+        alpha *= 0.5;
+        have_matrix = false;
+      }
+      if (verbose_ && alpha < 1.0) std::fprintf(stderr, "  line search alpha = %g", alpha);
+      solution_ = trial;
+      if (!have_matrix) assemble(solution_, load, true);
+    }
+    rep.failure = "no convergence in " + std::to_string(scene_.max_newton_iterations) + " Newton iterations (residual " +
+                  std::to_string(rep.residual) + ")";
+  } catch (const std::exception& e) {
+    rep.failure = e.what();
+  }
+  return rep;
+}
+
+void ContactProblem::commit_step() {
+  last_increment_ = solution_;
+  last_increment_ -= committed_solution_;
+  committed_solution_ = solution_;
+  j2_committed_ = j2_trial_;
+  unsigned index = 0;
+  for (auto* points : {&rigid_points_, &slave_points_})
+    for (auto& p : *points) {
+      p.committed = p.trial;
+      if (p.active && (p.law_status == FRICTION_LAW_CLAMPED || p.law_status == FRICTION_LAW_EXTRAPOLATED))
+        point_was_out_of_range_[index] = 1;
+      ++index;
+    }
+}
+
+}  // namespace fe_demo::solver
