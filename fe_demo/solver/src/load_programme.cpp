@@ -64,7 +64,10 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     previous_step = step;
     total_iterations_ += rep.iterations;
     summarise_step(stage, stage - 1 + done, target, rep.iterations);
-    if (scene_.output_every > 0 && step_count_ % scene_.output_every == 0) write_vtu("step_" + std::to_string(step_count_));
+    if (scene_.output_every > 0 && step_count_ % scene_.output_every == 0) {
+      write_vtu("step_" + std::to_string(step_count_));
+      write_contact_points("step_" + std::to_string(step_count_));
+    }
     report_progress(stage, done, rep.iterations);
     if (level > 0 && ++successes >= 2) {
       h = std::min(nominal, 2.0 * h);
