@@ -152,6 +152,8 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["cells"] = tria_.n_active_cells();
   j["deformable_law"] = scene_.deformable_contact.friction.law_file;
   j["limiting_displacement"] = scene_.deformable_contact.friction.limiting_displacement;
+  j["rigid_law"] = scene_.rigid_contact.friction.law_file;
+  if (!scene_.parameters_json.empty()) j["scene"] = nlohmann::json::parse(scene_.parameters_json);
   j["units"] = {{"R_f", "m"}, {"p", "Pa"}, {"wall_time", "s"}};
   write_atomically(scene_.output_directory + "/run.json", [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }

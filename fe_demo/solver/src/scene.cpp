@@ -267,6 +267,9 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   for (const auto& o : overrides) apply_override(prm, o);
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
   Scene s;
+  std::ostringstream values;
+  prm.print_parameters(values, ParameterHandler::ShortJSON);
+  s.parameters_json = values.str();
   s.name = prm.get("name");
   s.mesh_file = resolve(base, prm.get("mesh"));
   if (s.mesh_file.empty() || !fs::exists(s.mesh_file))

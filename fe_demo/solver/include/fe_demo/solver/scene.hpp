@@ -60,6 +60,9 @@ struct Scene {
   std::string name;
   std::string mesh_file;         // absolute path
   std::string output_directory;  // where results go
+  // Every key's value after the overrides, as deal.II's ShortJSON: run.json repeats it so that
+  // a post-processor takes G, nu, R, mu... from the run itself, not from a copy that can drift.
+  std::string parameters_json;
   unsigned degree = 2;
   unsigned refinements = 0;
   unsigned contact_quadrature_points = 4;
