@@ -1,0 +1,46 @@
+"""verification.json of a scene and the exit status of its post-processor.
+
+measured, expected and relative_error are objects keyed by quantity (one key for most scenes,
+a and p0 for Hertz) so that every scene's file is read the same way; passed is true when every
+quantity's |relative_error| is within the tolerance.
+"""
+import json
+import os
+import sys
+
+
+def relative_error(measured, expected):
+    return (measured - expected) / expected
+
+
+def write(directory, scene, measured, expected, tolerance, details=None, units=None, failure=None):
+    errors = {k: relative_error(measured[k], expected[k]) for k in expected}
+    passed = failure is None and all(abs(e) <= tolerance for e in errors.values())
+    doc = {
+        "scene": scene,
+        "measured": measured,
+        "expected": expected,
+        "relative_error": errors,
+        "tolerance": tolerance,
+        "passed": passed,
+        "units": units or {},
+        "details": details or {},
+    }
+    if failure is not None:
+        doc["failure"] = failure
+    path = os.path.join(directory, "verification.json")
+    with open(path + ".tmp", "w") as f:
+        json.dump(doc, f, indent=2)
+        f.write("\n")
+    os.replace(path + ".tmp", path)
+    for k in expected:
+        print(f"{scene}: {k} measured {measured[k]:.6g}, expected {expected[k]:.6g}, "
+              f"error {100 * errors[k]:+.2f} % (tolerance {100 * tolerance:.1f} %)")
+    if failure is not None:
+        print(f"{scene}: {failure}")
+    print(f"{scene}: {'PASSED' if passed else 'FAILED'} ({path})")
+    return passed
+
+
+def exit_with(passed):
+    sys.exit(0 if passed else 1)
