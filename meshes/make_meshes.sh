@@ -4,6 +4,10 @@
 set -eu
 cd "$(dirname "$0")"
 command -v gmsh >/dev/null 2>&1 || { echo "make_meshes.sh: gmsh is not installed (Debian package gmsh)" >&2; exit 1; }
-for f in strip_bending hertz_cylinder sliding_block; do
+for f in strip_bending hertz_cylinder mindlin_cylinder sliding_block; do
   gmsh -2 -format msh22 "$f.geo" -o "$f.msh"
+done
+# Coarse versions of the cylinder meshes for CI (CTest FeVerification.*): 0.15 mm in the fine zone.
+for f in hertz_cylinder mindlin_cylinder; do
+  gmsh -2 -format msh22 "$f.geo" -setnumber n_fine 20 -setnumber n_coarse 15 -setnumber grading 1.2 -o "${f}_coarse.msh"
 done

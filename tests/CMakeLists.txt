@@ -67,3 +67,19 @@ add_executable(fe_solver_tests ${FE_SOLVER_TEST_SOURCES})
 target_link_libraries(fe_solver_tests PRIVATE fe_demo_solver GTest::gtest_main project_warnings)
 target_compile_definitions(fe_solver_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fe_solver_tests DISCOVERY_TIMEOUT 120)
+
+# Verification scenes of the demo against closed forms (docs/fe-demo-verification.md): each test
+# runs the coarse CI version of a scene with fe-demo and its post-processor, which exits 1 when
+# the FE misses the closed form's tolerance (Hertz a and p0 5 %, Cattaneo-Mindlin c/a 10 %,
+# gross sliding F_T/F_N 1 %, stick-test onset 5 %). About 5-30 s each on the 2-core machine.
+find_program(BASH_EXECUTABLE bash REQUIRED)
+foreach(pair hertz:Hertz mindlin:Mindlin sliding_block:SlidingBlock stick:Stick)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 scene)
+  list(GET pair 1 test_name)
+  add_test(NAME FeVerification.${test_name}
+    COMMAND ${CMAKE_COMMAND} -E env FE_DEMO=$<TARGET_FILE:fe-demo> FRICTION_LAW_EXE=$<TARGET_FILE:friction-law>
+            ${BASH_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fe_demo/verification/verify.sh ${scene}
+            ${CMAKE_CURRENT_BINARY_DIR}/fe_verification/${scene} --coarse)
+  set_tests_properties(FeVerification.${test_name} PROPERTIES LABELS fe TIMEOUT 300)
+endforeach()

@@ -10,7 +10,15 @@ import subprocess
 import tempfile
 
 
+def _terminal():
+    """pngcairo (antialiased) where gnuplot has it, the libgd png terminal otherwise."""
+    listing = subprocess.run(["gnuplot", "-e", "set terminal"], capture_output=True, text=True)
+    return "pngcairo" if "pngcairo" in listing.stdout + listing.stderr else "png"
+
+
 def plot(png, commands, tables, size=(900, 600)):
+    """True when the PNG was written; a missing or failing gnuplot is reported, not raised:
+    the figure illustrates the verification, the numbers in verification.json decide it."""
     if shutil.which("gnuplot") is None:
         print("gnuplot not found: no figure written")
         return False
@@ -26,7 +34,7 @@ def plot(png, commands, tables, size=(900, 600)):
             paths[name] = "'" + path + "'"
         for name in sorted(paths, key=len, reverse=True):  # DATA:ab before DATA:a
             commands = commands.replace("DATA:" + name, paths[name])
-        script = (f"set terminal pngcairo size {size[0]},{size[1]} enhanced font 'Sans,11'\n"
+        script = (f"set terminal {_terminal()} size {size[0]},{size[1]} enhanced font 'Sans,11'\n"
                   f"set output '{os.path.abspath(png)}'\n"
                   "set grid\nset key top right\n" + commands + "\nset output\n")
         result = subprocess.run(["gnuplot"], input=script, text=True, capture_output=True)

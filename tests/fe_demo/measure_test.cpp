@@ -512,6 +512,12 @@ TEST(FeMeasureGeo, HertzCylinderHasTheDocumentedIds) {
   EXPECT_EQ(check_geo("hertz_cylinder.geo"), expected);
 }
 
+// The full-width block of the Cattaneo-Mindlin scene: no symmetry line, both walls id 12.
+TEST(FeMeasureGeo, MindlinCylinderHasTheDocumentedIds) {
+  const Ids expected{{"pad", {2, 2}}, {"container_floor", {1, 11}}, {"container_wall", {1, 12}}, {"pad_top", {1, 15}}};
+  EXPECT_EQ(check_geo("mindlin_cylinder.geo"), expected);
+}
+
 TEST(FeMeasureGeo, SlidingBlockHasTheDocumentedIds) {
   const Ids expected{{"pad", {2, 2}}, {"free_edge", {1, 16}}, {"block_bottom", {1, 17}}, {"block_top", {1, 18}}};
   EXPECT_EQ(check_geo("sliding_block.geo"), expected);
