@@ -81,5 +81,15 @@ foreach(pair hertz:Hertz mindlin:Mindlin sliding_block:SlidingBlock stick:Stick)
     COMMAND ${CMAKE_COMMAND} -E env FE_DEMO=$<TARGET_FILE:fe-demo> FRICTION_LAW_EXE=$<TARGET_FILE:friction-law>
             ${BASH_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fe_demo/verification/verify.sh ${scene}
             ${CMAKE_CURRENT_BINARY_DIR}/fe_verification/${scene} --coarse)
-  set_tests_properties(FeVerification.${test_name} PROPERTIES LABELS fe TIMEOUT 300)
+  set_tests_properties(FeVerification.${test_name} PROPERTIES LABELS fe TIMEOUT 300
+    FIXTURES_SETUP fe_verification_${scene})
+  list(APPEND FE_VERIFICATION_FIXTURES fe_verification_${scene})
 endforeach()
+# The same post-processors on those results with a zero tolerance must exit 1: the tests above
+# can fail.
+add_test(NAME FeVerification.MissedToleranceFails
+  COMMAND ${CMAKE_COMMAND} -E env FRICTION_LAW_EXE=$<TARGET_FILE:friction-law>
+          ${BASH_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fe_demo/verification/check_tolerance.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/fe_verification)
+set_tests_properties(FeVerification.MissedToleranceFails PROPERTIES LABELS fe TIMEOUT 120
+  FIXTURES_REQUIRED "${FE_VERIFICATION_FIXTURES}")

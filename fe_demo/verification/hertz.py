@@ -50,6 +50,7 @@ def step_measurement(run, h, half_model):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
+    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
     ap.add_argument("--figure", help="PNG to write (default RUN_DIR/hertz.png)")
     ap.add_argument("--load", type=float, default=1000.0, help="target P on the full cylinder [N/m] (1 N/mm)")
     ap.add_argument("--tolerance", type=float, default=0.05)
@@ -121,7 +122,8 @@ plot DATA:ellipse with lines lw 2 lc rgb "black" title sprintf("Hertz: a = %.3f 
 """
     drawn = gnuplot.plot(figure, commands, {"ellipse": ellipse, "active": fe_active, "open": fe_open})
     details["figure"] = figure if drawn else None
-    passed = report.write(args.run_dir, "hertz", measured, expected, args.tolerance, details,
+    out = args.report or os.path.join(args.run_dir, "verification.json")
+    passed = report.write(out, "hertz", measured, expected, args.tolerance, details,
                           units={"a": "m", "p0": "Pa"}, failure=failure)
     report.exit_with(passed)
 

@@ -57,6 +57,7 @@ def step_measurement(run, h, mu_fallback):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
+    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
     ap.add_argument("--figure", help="PNG to write (default RUN_DIR/mindlin.png)")
     ap.add_argument("--ratio", type=float, default=0.5, help="target Q/(mu P)")
     ap.add_argument("--tolerance", type=float, default=0.10)
@@ -117,7 +118,8 @@ plot DATA:limit with lines lw 1 dt 3 lc rgb "black" title sprintf("{{/Symbol m}}
     drawn = gnuplot.plot(figure, commands, {"closed": closed, "limit": limit, "slip": slip_pts, "stick": stick_pts},
                          size=(900, 650))
     details["figure"] = figure if drawn else None
-    passed = report.write(args.run_dir, "mindlin", measured, expected, args.tolerance, details,
+    out = args.report or os.path.join(args.run_dir, "verification.json")
+    passed = report.write(out, "mindlin", measured, expected, args.tolerance, details,
                           units={"c_over_a": "1"}, failure=failure)
     report.exit_with(passed)
 

@@ -13,7 +13,7 @@ def relative_error(measured, expected):
     return (measured - expected) / expected
 
 
-def write(directory, scene, measured, expected, tolerance, details=None, units=None, failure=None):
+def write(path, scene, measured, expected, tolerance, details=None, units=None, failure=None):
     errors = {k: relative_error(measured[k], expected[k]) for k in expected}
     passed = failure is None and all(abs(e) <= tolerance for e in errors.values())
     doc = {
@@ -28,7 +28,6 @@ def write(directory, scene, measured, expected, tolerance, details=None, units=N
     }
     if failure is not None:
         doc["failure"] = failure
-    path = os.path.join(directory, "verification.json")
     with open(path + ".tmp", "w") as f:
         json.dump(doc, f, indent=2)
         f.write("\n")

@@ -26,6 +26,7 @@ from run_data import Run  # noqa: E402
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
+    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
     ap.add_argument("--figure", help="PNG to write (default RUN_DIR/sliding_block.png)")
     ap.add_argument("--tolerance", type=float, default=0.01)
     ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
@@ -85,7 +86,8 @@ plot {mu * (1 - args.tolerance):g} with lines dt 2 lc rgb "#888888" title "{{/Sy
 """
     drawn = gnuplot.plot(figure, commands, {"curve": curve})
     details["figure"] = figure if drawn else None
-    passed = report.write(args.run_dir, "sliding_block", measured, expected, args.tolerance, details,
+    out = args.report or os.path.join(args.run_dir, "verification.json")
+    passed = report.write(out, "sliding_block", measured, expected, args.tolerance, details,
                           units={"F_T_over_F_N": "1"}, failure=failure)
     report.exit_with(passed)
 

@@ -32,6 +32,7 @@ def mean_slide(points):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
+    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
     ap.add_argument("--figure", help="PNG to write (default RUN_DIR/stick.png)")
     ap.add_argument("--tolerance", type=float, default=0.05)
     ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
@@ -123,7 +124,8 @@ unset multiplot
 """
     drawn = gnuplot.plot(figure, commands, tables, size=(1400, 600))
     details["figure"] = figure if drawn else None
-    passed = report.write(args.run_dir, "stick", measured, expected, args.tolerance, details,
+    out = args.report or os.path.join(args.run_dir, "verification.json")
+    passed = report.write(out, "stick", measured, expected, args.tolerance, details,
                           units={"onset_displacement": "m"}, failure=failure)
     report.exit_with(passed)
 
