@@ -115,7 +115,7 @@ set xlabel "x - x_{{cylinder}} [mm]"
 set ylabel "contact pressure p [MPa]"
 set xrange [{xmin:g}:{1.5e3 * near['a_hertz']:g}]
 set yrange [0:*]
-set key bottom left
+set key bottom left Left reverse
 plot DATA:ellipse with lines lw 2 lc rgb "black" title sprintf("Hertz: a = %.3f mm, p_0 = %.3f MPa", {1e3 * near['a_hertz']}, {1e-6 * near['p0_hertz']}), \\
      DATA:active with points pt 7 ps 0.9 lc rgb "#1f77b4" title sprintf("FE Gauss points (fit: a = %.3f mm, p_0 = %.3f MPa)", {1e3 * near['a_fit']}, {1e-6 * near['p0_fit']}), \\
      DATA:open with points pt 6 ps 0.9 lc rgb "#999999" title "FE, open"
