@@ -64,7 +64,7 @@ gtest_discover_tests(fe_measure_tests DISCOVERY_TIMEOUT 60)
 file(GLOB FE_SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/solver_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/scene_test.cpp)
 add_executable(fe_solver_tests ${FE_SOLVER_TEST_SOURCES})
-target_link_libraries(fe_solver_tests PRIVATE fe_demo_solver GTest::gtest_main project_warnings)
+target_link_libraries(fe_solver_tests PRIVATE fe_demo_solver nlohmann_json::nlohmann_json GTest::gtest_main project_warnings)
 target_compile_definitions(fe_solver_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fe_solver_tests DISCOVERY_TIMEOUT 120)
 

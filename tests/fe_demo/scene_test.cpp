@@ -3,6 +3,7 @@
 #include "scratch_directory.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <string>
@@ -76,6 +77,39 @@ TEST(FeScene, MissingLawFileIsNamed) {
 TEST(FeScene, NoneLawMeansFrictionless) {
   const auto s = read_scene(scenes + "strip_bending.prm", {"Deformable contact/Friction/law=none"});
   EXPECT_TRUE(s.deformable_contact.friction.law_file.empty());
+}
+
+// run.json repeats these values for the verification post-processors, which take G, nu, R and
+// the law from them: they must be the values after the overrides, not the file's.
+TEST(FeScene, ResolvedParametersCarryTheOverrides) {
+  const auto s = read_scene(scenes + "hertz.prm", {"Pad/shear modulus=5e6", "Tool/radius=0.03"});
+  const auto j = nlohmann::json::parse(s.parameters_json);
+  EXPECT_EQ(j.at("Pad").at("shear modulus"), "5e6");
+  EXPECT_EQ(j.at("Tool").at("radius"), "0.03");
+  EXPECT_EQ(j.at("Pad").at("Poisson's ratio"), "0.49");  // from the file
+  EXPECT_EQ(j.at("Rigid contact").at("Friction").at("law"), "none");  // a default
+}
+
+// The verification scenes (docs/fe-demo-verification.md) parse and set up what their
+// post-processors rely on.
+TEST(FeScene, VerificationScenesHaveTheirLoadProgrammes) {
+  const auto hertz = read_scene(scenes + "hertz.prm");
+  EXPECT_EQ(hertz.tool.shape, fe_demo::solver::ToolShape::cylinder);
+  EXPECT_TRUE(hertz.rigid_contact.friction.law_file.empty());  // frictionless
+  EXPECT_EQ(hertz.output_every, 1u);                            // contact tables of every step
+  const auto mindlin = read_scene(scenes + "mindlin.prm");
+  ASSERT_EQ(mindlin.stages.size(), 2u);  // normal, then tangential at the same depth
+  EXPECT_EQ(mindlin.stages[1].tool_displacement[1], mindlin.stages[0].tool_displacement[1]);
+  EXPECT_GT(mindlin.stages[1].tool_displacement[0], 0.0);
+  EXPECT_FALSE(mindlin.rigid_contact.friction.law_file.empty());
+  EXPECT_EQ(mindlin.output_every, 1u);
+  const auto block = read_scene(scenes + "sliding_block.prm");
+  EXPECT_EQ(block.tool.shape, fe_demo::solver::ToolShape::plane);
+  EXPECT_GE(block.stages.size(), 2u);
+  const auto stick = read_scene(scenes + "stick.prm");
+  EXPECT_TRUE(stick.rigid_contact.friction.limiting_displacement);
+  EXPECT_EQ(stick.pad_poisson_ratio, 0.0);  // no spreading in the press (docs/fe-demo-verification.md §4)
+  EXPECT_EQ(stick.output_every, 1u);
 }
 
 TEST(FeScene, PunchNeedsAPositiveRadius) {
