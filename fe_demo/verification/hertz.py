@@ -10,7 +10,7 @@ the ratio between the two steps that bracket the target is far more accurate tha
 interpolating a or p0 themselves. Writes verification.json and the figure; exit code 1 when
 outside the tolerance.
 
-    hertz.py RUN_DIR [--figure PNG] [--load N_PER_M] [--tolerance FRACTION]
+    hertz.py RUN_DIR [--report JSON] [--figure PNG] [--load N_PER_M] [--tolerance FRACTION]
 """
 import argparse
 import os

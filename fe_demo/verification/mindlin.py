@@ -11,7 +11,7 @@ sqrt(1 - Q/(mu P)) at that step's own Q/(mu P). Writes verification.json and the
 (traction against x with the Cattaneo–Mindlin distribution, sticking points marked); exit code
 1 when outside the tolerance.
 
-    mindlin.py RUN_DIR [--figure PNG] [--ratio Q_OVER_MU_P] [--tolerance FRACTION]
+    mindlin.py RUN_DIR [--report JSON] [--figure PNG] [--ratio Q_OVER_MU_P] [--tolerance FRACTION]
 """
 import argparse
 import math
@@ -27,7 +27,7 @@ import report  # noqa: E402
 from run_data import Run, pair  # noqa: E402
 
 
-def step_measurement(run, h, mu_fallback):
+def step_measurement(run, h):
     cx0, cy0 = pair(run.parameter("Tool/position"))
     cx, cy = cx0 + h["tool_ux"], cy0 + h["tool_uy"]
     pts = sorted(run.contact_points(int(h["step"])), key=lambda p: p["x"])
@@ -45,7 +45,9 @@ def step_measurement(run, h, mu_fallback):
     active = [r for r in rows if r["active"]]
     a, p0, x0 = contact_zone.fit_ellipse([r["x"] for r in active], [r["p"] for r in active])
     mus = [r["mu"] for r in active if r["mu"] > 0]
-    mu = sum(mus) / len(mus) if mus else mu_fallback
+    if not mus:
+        raise SystemExit(f"step {int(h['step'])}: no active point has a friction coefficient (frictionless scene?)")
+    mu = sum(mus) / len(mus)
     stick = contact_zone.edges([(r["x"], r) for r in rows], lambda t: t[1]["active"] and not t[1]["sliding"])
     c = 0.5 * (stick[1] - stick[0]) if stick else 0.0
     c_centre = 0.5 * (stick[1] + stick[0]) if stick else float("nan")
@@ -70,7 +72,7 @@ def main():
     tangential = [h for h in run.stage(2) if abs(h["tool_force_x"]) > 0.0]
     if not tangential:
         raise SystemExit(f"{args.run_dir}: no tangential stage (stage 2) in the history")
-    steps = [step_measurement(run, h, 0.0) for h in tangential]
+    steps = [step_measurement(run, h) for h in tangential]
     best = min(steps, key=lambda s: abs(s["ratio"] - args.ratio))
     failure = None
     if abs(best["ratio"] - args.ratio) > 0.05:

@@ -9,7 +9,7 @@ would measure, reached through the bulk, not the sum of the contact tractions. T
 contact points (tool_force_*) is reported beside it as an equilibrium check. mu is the law's
 mu_s at the mean contact pressure (friction-law eval), constant for Coulomb.
 
-    sliding_block.py RUN_DIR [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
+    sliding_block.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
 """
 import argparse
 import os

@@ -11,7 +11,7 @@ in which no point slides yet; F_s the mean F_T over the steps in which every poi
 Expected: delta_l(F_N/L) from friction-law eval with the run's law, R_a and E. Exit code 1
 when |u*/delta_l - 1| exceeds the tolerance (5 %).
 
-    stick.py RUN_DIR [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
+    stick.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
 """
 import argparse
 import os
