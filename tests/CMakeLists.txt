@@ -65,5 +65,6 @@ file(GLOB FE_SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/f
      ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/scene_test.cpp)
 add_executable(fe_solver_tests ${FE_SOLVER_TEST_SOURCES})
 target_link_libraries(fe_solver_tests PRIVATE fe_demo_solver GTest::gtest_main project_warnings)
-target_compile_definitions(fe_solver_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fe_solver_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}" FE_DEMO_EXE="$<TARGET_FILE:fe-demo>")
+add_dependencies(fe_solver_tests fe-demo)
 gtest_discover_tests(fe_solver_tests DISCOVERY_TIMEOUT 120)

@@ -40,6 +40,13 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
   const double nominal = 1.0 / steps;
   double done = 0.0, h = nominal, previous_step = 0.0;
   unsigned level = 0, successes = 0;
+  // The very first step starts from bodies that touch everywhere at zero gap; Newton has to
+  // find where they separate, which a small step does in a few iterations. It grows back
+  // to the nominal size after pairs of converged steps.
+  if (step_count_ == 0) {
+    h = nominal / 8;
+    level = 3;
+  }
   while (done < 1.0 - 1e-12) {
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step

@@ -13,16 +13,21 @@
 namespace fe_demo::solver {
 
 void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
+  const auto t0 = std::chrono::steady_clock::now();
   if (with_matrix) matrix_ = 0;
   residual_ = 0;
   internal_force_ = 0;
   contact_force_ = 0;
   contact_on_body_.setZero();
   assemble_bulk(u, with_matrix);
+  const auto t1 = std::chrono::steady_clock::now();
   if (load.releasing)
     assemble_release_forces(load);
   else
     assemble_contact(u, load, with_matrix);
+  if (verbose_)
+    std::fprintf(stderr, "  [bulk %.3f s, contact %.3f s]", std::chrono::duration<double>(t1 - t0).count(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
 }
 
 double ContactProblem::residual_norm() const { return residual_.l2_norm(); }
@@ -41,7 +46,13 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
   apply_prescribed(solution_, load);
   dealii::Vector<double> du(solution_.size()), trial(solution_.size());
   try {
-    assemble(solution_, load, true);
+    try {
+      assemble(solution_, load, true);
+    } catch (const std::exception&) {  // the predictor overshot (an inverted element): start without it
+      solution_ = committed_solution_;
+      apply_prescribed(solution_, load);
+      assemble(solution_, load, true);
+    }
     for (rep.iterations = 0; rep.iterations <= scene_.max_newton_iterations; ++rep.iterations) {
       rep.residual = residual_norm();
       const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
@@ -50,6 +61,13 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
         return rep;
       }
       if (verbose_) std::fprintf(stderr, "\n  Newton %u: |R| = %.3e (reference %.3e)", rep.iterations, rep.residual, reference);
+      if (verbose_ && rep.iterations >= 6) {
+        unsigned worst = 0;
+        for (unsigned i = 0; i < residual_.size(); ++i)
+          if (std::abs(residual_(i)) > std::abs(residual_(worst))) worst = i;
+        std::fprintf(stderr, "  worst dof %u at (%.5g, %.5g): %.3e", worst, support_points_[worst][0], support_points_[worst][1],
+                     residual_(worst));
+      }
       if (rep.residual <= scene_.residual_tolerance * std::max(reference, 1e-9)) {
         rep.converged = true;
         return rep;
@@ -79,8 +97,10 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
           have_matrix = false;
           continue;
         }
+        // Contact edges that open or close make the residual jump while Newton is still on
+        // track, so a full step may raise it moderately; only a blow-up is backtracked.
         const double r = residual_norm();
-        if (!scene_.line_search || r < (1.0 - 1e-4 * alpha) * r0 || ls >= 5) break;
+        if (!scene_.line_search || r < (alpha == 1.0 ? 3.0 : 1.0) * r0 || ls >= 5) break;
         alpha *= 0.5;
         have_matrix = false;
       }

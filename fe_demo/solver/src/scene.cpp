@@ -98,7 +98,7 @@ void declare_all(ParameterHandler& prm) {
   prm.leave_subsection();
   prm.enter_subsection("Solver");
   prm.declare_entry("max Newton iterations", "30", Integer(1, 1000), "");
-  prm.declare_entry("residual tolerance", "1e-8", Double(1e-14, 1e-2), "relative to the internal force norm");
+  prm.declare_entry("residual tolerance", "1e-6", Double(1e-14, 1e-2), "residual norm relative to the internal force norm");
   prm.declare_entry("max cutbacks", "6", Integer(0, 30), "halvings of a step before the run stops");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
   prm.declare_entry("output every", "0", Integer(0, 100000), "VTU every n steps (0: stage ends only)");

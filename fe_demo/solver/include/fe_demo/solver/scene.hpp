@@ -83,7 +83,7 @@ struct Scene {
   unsigned release_steps = 4;
 
   unsigned max_newton_iterations = 30;
-  double residual_tolerance = 1e-8;  // relative to the internal force norm
+  double residual_tolerance = 1e-6;  // relative to the internal force norm
   unsigned max_cutbacks = 6;
   bool line_search = true;
   unsigned output_every = 0;         // VTU every n converged steps (0: stage ends only)

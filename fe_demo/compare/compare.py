@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""The comparison run of the forming demo (thesis section 7.2): one scene, several friction laws on
+the strip-pad pair, each with and without the limiting displacement.
+
+  compare.py SCENE.prm [--output results/<scene>] [--fe-demo build/bin/fe-demo]
+             [--friction-law build/bin/friction-law] [--jobs 2] [--set KEY=VALUE]...
+
+Models: frictionless; Coulomb mu = 0.3; the thesis's published law (deladi2006_Fs_pn_Ra: eqs. 7.1
+and 7.2 at the scene's R_a and E); a law fitted for this scene (a sweep of the statistical model
+over the pressure box the Coulomb run reaches, at the pad's R_a and E). Every model runs with its
+own output folder; a finished model (run.json complete, same inputs) is not run again, so an
+interrupted comparison resumes where it stopped. Writes summary.json (SI units), prints a table,
+and plots the strip profiles (PNG, gnuplot).
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+LAWS = os.path.join(ROOT, "friction_law", "laws")
+FRICTION = "Deformable contact/Friction/"
+
+
+def write_atomically(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def model_list(fitted_law):
+    thesis = os.path.join(LAWS, "deladi2006_Fs_pn_Ra.json")
+    models = [("frictionless", "none", True), ("coulomb_0.3", os.path.join(LAWS, "coulomb_0.3.json"), True),
+              ("thesis_law", thesis, True), ("thesis_law_no_delta_l", thesis, False)]
+    if fitted_law:
+        models += [("scene_law", fitted_law, True), ("scene_law_no_delta_l", fitted_law, False)]
+    return models
+
+
+def run_model(args, name, law, with_delta, log):
+    out = os.path.join(args.output, name)
+    overrides = list(args.set) + [FRICTION + "law=" + law, FRICTION + "limiting displacement=" + ("true" if with_delta else "false")]
+    inputs = json.dumps({"scene": os.path.abspath(args.scene), "overrides": overrides}, sort_keys=True)
+    run_json = os.path.join(out, "run.json")
+    stamp = os.path.join(out, "inputs.json")
+    if os.path.exists(run_json) and os.path.exists(stamp) and open(stamp).read() == inputs:
+        done = json.load(open(run_json))
+        if done.get("completed"):
+            log(f"{name}: already done, kept")
+            return done
+    os.makedirs(out, exist_ok=True)
+    cmd = [args.fe_demo, args.scene, "--output", out] + sum([["--set", o] for o in overrides], [])
+    with open(os.path.join(out, "fe-demo.log"), "w") as err:
+        code = subprocess.call(cmd, stdout=err, stderr=err)
+    result = json.load(open(run_json)) if os.path.exists(run_json) else {"completed": False}
+    if code == 0:
+        write_atomically(stamp, inputs)
+    result["exit_code"] = code
+    log(f"{name}: exit {code}, R_f springback {result.get('R_f_springback')}")
+    return result
+
+
+def pressure_box(run_dir):
+    """Pressures of the strip-pad contact points at the end of loading (5th percentile to max)."""
+    stages = sorted(f for f in os.listdir(run_dir) if f.startswith("contact_stage_"))
+    p = []
+    with open(os.path.join(run_dir, stages[-1])) as f:
+        header = f.readline().strip().split(",")
+        for line in f:
+            row = dict(zip(header, line.strip().split(",")))
+            if row["pair"] == "deformable" and row["active"] == "1" and float(row["pressure"]) > 0:
+                p.append(float(row["pressure"]))
+    p.sort()
+    return p[int(0.05 * (len(p) - 1))], p[-1]
+
+
+def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
+    """Sweep the statistical model over the reached pressure box around the pad's R_a and E and fit
+    a power law (docs/sweep.md): the law is then valid where this scene evaluates it."""
+    folder = os.path.join(args.output, "scene_law")
+    law = os.path.join(folder, "scene_law.json")
+    os.makedirs(folder, exist_ok=True)
+    config = json.load(open(os.path.join(ROOT, "friction_law", "sweeps", "table_7_1.json")))
+    config["description"] = f"pressure box reached by the scene ({p_min:.3g}-{p_max:.3g} Pa), R_a and E of the pad +-10 %"
+    config["pressure"] = {"min": p_min, "max": p_max, "count": 6}
+    config["roughness"] = {"min": 0.9 * roughness, "max": 1.1 * roughness, "count": 2}
+    config["modulus"] = {"min": 0.9 * modulus, "max": 1.1 * modulus, "count": 2}
+    config["surfaces_per_point"] = 2
+    config["surface"]["grid_points"] = 128
+    cfg = os.path.join(folder, "sweep.json")
+    write_atomically(cfg, json.dumps(config, indent=2) + "\n")
+    results = os.path.join(folder, "sweep_results.csv")
+    log(f"scene law: sweep over p = {p_min:.3g}..{p_max:.3g} Pa")
+    subprocess.check_call([args.friction_law, "sweep", "--config", cfg, "--results", results, "--quiet"])
+    subprocess.check_call([args.friction_law, "fit", "--results", results, "--output", law, "--name", "scene_law",
+                           "--source", cfg], stdout=subprocess.DEVNULL)
+    return law
+
+
+def plot_profiles(args, names):
+    png = os.path.join(args.output, "profiles.png")
+    lines = []
+    for n in names:
+        for kind, style in (("loaded", "lines"), ("springback", "lines dt 2")):
+            f = os.path.join(args.output, n, f"profile_{kind}.csv")
+            if os.path.exists(f):
+                lines.append(f"'{f}' skip 1 using ($1*1e3):($2*1e3) with {style} lw 1.5 title '{n} ({kind})'")
+    if not lines:
+        return
+    script = (f"set terminal pngcairo size 1000,700 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
+              "set datafile separator ','\nset size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\n"
+              "set key outside right\nset grid\nset title 'Strip mid-line: loaded (solid) and after springback (dashed)'\n"
+              "plot " + ", ".join(lines) + "\n")
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    os.replace(png + ".tmp", png)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene")
+    ap.add_argument("--output")
+    ap.add_argument("--fe-demo", default=os.path.join(ROOT, "build", "bin", "fe-demo"))
+    ap.add_argument("--friction-law", default=os.path.join(ROOT, "build", "bin", "friction-law"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--set", action="append", default=[], help="scene override passed to every run")
+    ap.add_argument("--roughness", type=float, default=0.3e-6, help="R_a of the pad's metal counterface [m]")
+    ap.add_argument("--modulus", type=float, default=13.56e6, help="E of the pad rubber [Pa]")
+    args = ap.parse_args()
+    scene_name = os.path.splitext(os.path.basename(args.scene))[0]
+    args.output = args.output or os.path.join("results", scene_name)
+    os.makedirs(args.output, exist_ok=True)
+    t0 = time.time()
+    finished = [0]
+
+    def log(msg):
+        print(f"[compare {time.time() - t0:6.0f} s] {msg}", file=sys.stderr, flush=True)
+
+    # The Coulomb run first: its pressures set the scene law's box.
+    all_models = model_list("scene_law")
+    results = {}
+    coulomb = all_models[1]
+    results[coulomb[0]] = run_model(args, *coulomb, log)
+    finished[0] += 1
+    fitted = None
+    try:
+        p_min, p_max = pressure_box(os.path.join(args.output, coulomb[0]))
+        fitted = fit_scene_law(args, p_min, p_max, args.roughness, args.modulus, log)
+    except (OSError, ValueError, IndexError, subprocess.CalledProcessError) as e:
+        log(f"scene law not fitted: {e}")
+    models = [m for m in model_list(fitted) if m[0] != coulomb[0]]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = {pool.submit(run_model, args, *m, log): m[0] for m in models}
+        for fut in concurrent.futures.as_completed(futures):
+            results[futures[fut]] = fut.result()
+            finished[0] += 1
+            elapsed = time.time() - t0
+            total = len(models) + 1
+            log(f"{finished[0]}/{total} models done, ETA {elapsed / finished[0] * (total - finished[0]):.0f} s")
+    order = [m[0] for m in model_list(fitted)]
+    keys = ["name", "R_f_loaded", "R_f_springback", "p_max", "p_mean", "mu_mean", "out_of_range", "newton_iterations", "wall_time"]
+    summary = {"scene": scene_name, "units": {"R_f": "m", "p": "Pa", "wall_time": "s"}, "models": []}
+    for n in order:
+        r = results[n]
+        entry = {k: r.get(k) for k in keys}
+        entry["name"] = n
+        entry["completed"] = bool(r.get("completed"))
+        entry["max_penetration_ratio"] = r.get("max_penetration_ratio")
+        summary["models"].append(entry)
+    write_atomically(os.path.join(args.output, "summary.json"), json.dumps(summary, indent=2) + "\n")
+    fmt = lambda v, s=1.0, d=3: "—" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v * s:.{d}f}"
+    print(f"{'model':24s} {'R_f loaded':>11s} {'R_f spring':>11s} {'p_max':>8s} {'p_mean':>8s} {'mu_mean':>8s} {'out':>5s} {'Newton':>7s} {'time':>7s}")
+    print(f"{'':24s} {'[mm]':>11s} {'[mm]':>11s} {'[MPa]':>8s} {'[MPa]':>8s} {'[-]':>8s} {'':>5s} {'':>7s} {'[s]':>7s}")
+    for e in summary["models"]:
+        print(f"{e['name']:24s} {fmt(e['R_f_loaded'], 1e3, 2):>11s} {fmt(e['R_f_springback'], 1e3, 2):>11s} "
+              f"{fmt(e['p_max'], 1e-6, 2):>8s} {fmt(e['p_mean'], 1e-6, 2):>8s} {fmt(e['mu_mean'], 1, 3):>8s} "
+              f"{e['out_of_range'] if e['out_of_range'] is not None else '—':>5} {e['newton_iterations'] or 0:>7d} {fmt(e['wall_time'], 1, 0):>7s}"
+              + ("" if e["completed"] else "  (stopped)"))
+    plot_profiles(args, order)
+    return 0 if all(e["completed"] for e in summary["models"]) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,115 @@
+// The FE demo run as a user runs it (the fe-demo program): the contact patch test, and a Newton
+// failure that cannot be recovered by cut-backs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string source = SOURCE_DIR;
+
+int run_fe_demo(const std::string& args) {
+  const std::string cmd = std::string(FE_DEMO_EXE) + " " + args + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream ss(line);
+    for (const auto& h : header) std::getline(ss, row[h], ',');
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("static-friction-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+// Uniaxial strain of the compressible neo-Hookean pad with the mean dilatation (homogeneous, so
+// Jbar = J = s): P_yy = G (s - 1/s) + lambda ln(s) / s, s the vertical stretch.
+double uniaxial_strain_stress(double G, double nu, double s) {
+  const double lambda = 2 * G * nu / (1 - 2 * nu);
+  return G * (s - 1 / s) + lambda * std::log(s) / s;
+}
+
+TEST(FeSolver, ContactPatchTestGivesUniformClosedFormPressure) {
+  const std::string out = scratch("patch");
+  ASSERT_EQ(run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out), 0);
+  const auto rows = read_csv(out + "/contact_stage_1.csv");
+  ASSERT_GT(rows.size(), 100u);
+  const double height = 5e-3, top = -0.25e-3, G = 4.52e6, nu = 0.49;
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.at("active"), "1");
+    const double gap = std::stod(r.at("gap")), p = std::stod(r.at("pressure"));
+    // The bottom sinks into the plane by -gap: the block itself is shortened by |top| + gap.
+    const double s = 1.0 + (top - gap) / height;
+    EXPECT_NEAR(p, -uniaxial_strain_stress(G, nu, s), 1e-6 * p) << "X = " << r.at("X");
+    EXPECT_LT(-gap / std::stod(r.at("element_size")), 0.01);  // penetration below 1 % of the element
+  }
+  std::filesystem::remove_all(out);
+}
+
+TEST(FeSolver, UnrecoverableNewtonFailureStopsWithTheLastConvergedState) {
+  const std::string out = scratch("newton_failure");
+  // One Newton iteration and one cut-back cannot reach equilibrium after the first step.
+  const int code = run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out +
+                               " --set 'Solver/max Newton iterations=1' --set 'Solver/max cutbacks=1'");
+  EXPECT_EQ(code, 3);
+  std::ifstream run(out + "/run.json");
+  const std::string text((std::istreambuf_iterator<char>(run)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"completed\": false"), std::string::npos) << text;
+  EXPECT_NE(text.find("cut-backs"), std::string::npos) << text;
+  EXPECT_TRUE(std::filesystem::exists(out + "/vtu/last_converged.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/history.csv"));
+  std::filesystem::remove_all(out);
+}
+
+TEST(FeSolver, WrongSceneKeyExitsWithTwoAndNamesIt) {
+  const std::string cmd = std::string(FE_DEMO_EXE) + " " + source +
+                          "/fe_demo/scenes/patch_test.prm --set 'Tool/shapee=plane' 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[256];
+  while (fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(output.find("Tool/shapee"), std::string::npos) << output;
+}
+
+TEST(FeSolver, SharedVertexBetweenBodiesIsRefused) {
+  // A mesh whose two bodies share the node line y = 0 (made with AutoCoherence on).
+  const std::string out = scratch("shared");
+  std::filesystem::create_directories(out);
+  const std::string msh = out + "/glued.msh";
+  std::ofstream(msh) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n6\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+                        "5 0 -1 0\n6 1 -1 0\n$EndNodes\n$Elements\n2\n1 3 2 1 1 1 2 3 4\n2 3 2 2 2 5 6 2 1\n$EndElements\n";
+  const std::string cmd = std::string(FE_DEMO_EXE) + " " + source + "/fe_demo/scenes/patch_test.prm --set mesh=" + msh + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string output;
+  char buffer[256];
+  while (fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2);
+  EXPECT_NE(output.find("shared by material ids"), std::string::npos) << output;
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
