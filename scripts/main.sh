@@ -2,7 +2,8 @@
 # The main job on built-in defaults: set up, build, then run the single-asperity parametric study
 # (thesis chapter 4), the statistical and the three-model rough-surface studies (chapter 5) and
 # the chapter 7 sweeps with their fitted laws; print their tables and write the figures to
-# docs/figures/ (and the fitted laws to friction_law/laws/table7_1_*.json).
+# docs/figures/ (and the fitted laws to friction_law/laws/table7_1_*.json); then the forming
+# demo's comparison of friction laws on the default scene (results/strip_bending/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,3 +12,4 @@ bash scripts/parametric_study.sh
 bash scripts/statistical_study.sh
 bash scripts/contact_study.sh
 bash scripts/chapter7_study.sh
+python3 fe_demo/compare/compare.py fe_demo/scenes/strip_bending.prm

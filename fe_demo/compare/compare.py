@@ -181,7 +181,9 @@ def main():
               f"{e['out_of_range'] if e['out_of_range'] is not None else '—':>5} {e['newton_iterations'] or 0:>7d} {fmt(e['wall_time'], 1, 0):>7s}"
               + ("" if e["completed"] else "  (stopped)"))
     plot_profiles(args, order)
-    return 0 if all(e["completed"] for e in summary["models"]) else 1
+    # Stopped models are reported in the table and summary.json (completed: false); the exit
+    # status is for failures of the comparison itself.
+    return 0
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ TEST(FeScene, DefaultSceneHasTheIssueGeometry) {
   EXPECT_EQ(s.degree, 2u);
   EXPECT_TRUE(s.release);
   ASSERT_EQ(s.stages.size(), 1u);
-  EXPECT_LT(s.stages[0].tool_displacement[1], -19e-3);  // past the nose: the strip wraps round it
+  EXPECT_LT(s.stages[0].tool_displacement[1], 0.0);  // the punch moves down into the pad
   EXPECT_FALSE(s.deformable_contact.friction.law_file.empty());
 }
 

@@ -26,11 +26,14 @@ LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
 }  // namespace
 
 void ContactProblem::report_progress(unsigned stage, double fraction, unsigned iterations) const {
+  // Progress through the whole programme (stages and release count equally): the ETA follows
+  // the load reached, not the step count, which cut-backs change.
+  const double parts = static_cast<double>(scene_.stages.size() + (scene_.release ? 1 : 0));
+  const double done = std::min(1.0, (stage - 1 + fraction) / parts);
   const double elapsed = now() - start_time_;
-  const double done = static_cast<double>(step_count_) / std::max(1u, total_steps_);
   const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
   std::fprintf(stderr, "\r[%s] stage %u %5.1f %%  step %u  Newton %2u  elapsed %5.0f s  ETA %5.0f s ", scene_.name.c_str(),
-               stage, 100.0 * fraction, step_count_, iterations, elapsed, std::max(0.0, eta));
+               stage, 100.0 * fraction, step_count_, iterations, elapsed, eta);
 }
 
 // Steps from `from` to `to` in `steps` equal parts; a step that fails is halved (up to
