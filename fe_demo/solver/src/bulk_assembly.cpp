@@ -13,6 +13,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace fe_demo::solver {
 namespace {
@@ -93,10 +94,16 @@ void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_ma
     r = 0;
     cell->get_dof_indices(dofs);
     for (unsigned i = 0; i < n; ++i) u_local[i] = u(dofs[i]);
-    if (cell->material_id() == strip_material)
-      assemble_strip_cell(fev, cell->active_cell_index(), u_local, k, r, with_matrix);
-    else
-      assemble_pad_cell(fev, u_local, k, r, with_matrix);
+    try {
+      if (cell->material_id() == strip_material)
+        assemble_strip_cell(fev, cell->active_cell_index(), u_local, k, r, with_matrix);
+      else
+        assemble_pad_cell(fev, u_local, k, r, with_matrix);
+    } catch (const std::exception& e) {  // say where, so a failing scene can be diagnosed
+      std::ostringstream where;
+      where << e.what() << " in the cell at (" << cell->center() << ") of material " << cell->material_id();
+      throw friction_law::NumericalError(where.str());
+    }
     for (unsigned i = 0; i < n; ++i) internal_force_(dofs[i]) += r(i);
     if (with_matrix)
       constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
