@@ -96,7 +96,8 @@ def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
     write_atomically(cfg, json.dumps(config, indent=2) + "\n")
     results = os.path.join(folder, "sweep_results.csv")
     log(f"scene law: sweep over p = {p_min:.3g}..{p_max:.3g} Pa")
-    subprocess.check_call([args.friction_law, "sweep", "--config", cfg, "--results", results, "--quiet"])
+    subprocess.check_call([args.friction_law, "sweep", "--config", cfg, "--results", results, "--quiet"],
+                          stdout=subprocess.DEVNULL)
     subprocess.check_call([args.friction_law, "fit", "--results", results, "--output", law, "--name", "scene_law",
                            "--source", cfg], stdout=subprocess.DEVNULL)
     return law
@@ -112,7 +113,7 @@ def plot_profiles(args, names):
                 lines.append(f"'{f}' skip 1 using ($1*1e3):($2*1e3) with {style} lw 1.5 title '{n} ({kind})'")
     if not lines:
         return
-    script = (f"set terminal pngcairo size 1000,700 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
+    script = (f"set terminal pngcairo noenhanced size 1000,700 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
               "set datafile separator ','\nset size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\n"
               "set key outside right\nset grid\nset title 'Strip mid-line: loaded (solid) and after springback (dashed)'\n"
               "plot " + ", ".join(lines) + "\n")

@@ -178,7 +178,9 @@ void ContactProblem::setup_contact_faces() {
       for (const auto& X : f.reference_nodes)
         if (std::abs(X.y() - master_faces_.front().reference_nodes[0].y()) > 1e-12)
           throw SceneError("Deformable contact/master boundary: must be straight along x in the mesh");
-      f.arc_offset = f.reference_nodes[0].x();
+      // S = X . e along the unit chord e: continuous across faces for either orientation.
+      const Eigen::Vector2d e = (f.reference_nodes[1] - f.reference_nodes[0]).normalized();
+      f.arc_offset = f.reference_nodes[0].dot(e);
     }
     add_points(slave_faces_, slave_points_, false);
   }

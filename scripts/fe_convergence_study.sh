@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Mesh and step-size convergence of the formed radius on the default scene, Coulomb 0.3 on the
+# strip-pad pair (docs/fe-demo.md, "Convergence"): three meshes made from
+# meshes/strip_bending.geo with gmsh, and the middle mesh with half the step size. Finished runs
+# (run.json complete) are kept, so an interrupted study resumes. Prints a table (mm, s).
+#   bash scripts/fe_convergence_study.sh [OUTPUT_DIR]   (default results/fe_convergence)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-results/fe_convergence}
+mkdir -p "$out/meshes"
+scene=fe_demo/scenes/strip_bending.prm
+# name: strip elements through the thickness and along the half length, pad elements across and down
+levels=("coarse 4 50 30 15" "default 4 100 60 30" "fine 6 200 90 45")
+for level in "${levels[@]}"; do
+  read -r name nt nl px py <<<"$level"
+  mesh="$out/meshes/$name.msh"
+  if [[ ! -f "$mesh" ]]; then
+    gmsh -2 -format msh22 meshes/strip_bending.geo -setnumber n_thick "$nt" -setnumber n_length "$nl" \
+      -setnumber n_pad_x "$px" -setnumber n_pad_y "$py" -o "$mesh.tmp.msh" >/dev/null
+    mv "$mesh.tmp.msh" "$mesh"
+  fi
+done
+run() {  # run NAME MESH STEPS
+  local dir="$out/$1"
+  if [[ -f "$dir/run.json" ]] && grep -q '"completed": true' "$dir/run.json"; then return 0; fi
+  build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3" 2>"$dir.log" || true
+}
+run coarse "$out/meshes/coarse.msh" 16 &
+run fine "$out/meshes/fine.msh" 16
+wait
+run default "$out/meshes/default.msh" 16 &
+run default_half_step "$out/meshes/default.msh" 32
+wait
+printf '%-18s %8s %12s %14s %9s %8s\n' run dofs "R_f loaded" "R_f springback" Newton "time"
+for r in coarse default fine default_half_step; do
+  python3 - "$out/$r/run.json" "$r" <<'PY'
+import json, sys
+try:
+    d = json.load(open(sys.argv[1]))
+except OSError:
+    print(f"{sys.argv[2]:18s} (no result)"); sys.exit()
+f = lambda v: "-" if v is None else f"{v * 1e3:.3f}"
+print(f"{sys.argv[2]:18s} {d['dofs']:8d} {f(d['R_f_loaded']):>12s} {f(d['R_f_springback']):>14s} {d['newton_iterations']:9d} {d['wall_time']:8.0f}"
+      + ("" if d["completed"] else "  (stopped)"))
+PY
+done
