@@ -26,11 +26,14 @@ LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
 }  // namespace
 
 void ContactProblem::report_progress(unsigned stage, double fraction, unsigned iterations) const {
+  // Progress through the whole programme (stages and release count equally): the ETA follows
+  // the load reached, not the step count, which cut-backs change.
+  const double parts = static_cast<double>(scene_.stages.size() + (scene_.release ? 1 : 0));
+  const double done = std::min(1.0, (stage - 1 + fraction) / parts);
   const double elapsed = now() - start_time_;
-  const double done = static_cast<double>(step_count_) / std::max(1u, total_steps_);
   const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
   std::fprintf(stderr, "\r[%s] stage %u %5.1f %%  step %u  Newton %2u  elapsed %5.0f s  ETA %5.0f s ", scene_.name.c_str(),
-               stage, 100.0 * fraction, step_count_, iterations, elapsed, std::max(0.0, eta));
+               stage, 100.0 * fraction, step_count_, iterations, elapsed, eta);
 }
 
 // Steps from `from` to `to` in `steps` equal parts; a step that fails is halved (up to
@@ -40,6 +43,13 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
   const double nominal = 1.0 / steps;
   double done = 0.0, h = nominal, previous_step = 0.0;
   unsigned level = 0, successes = 0;
+  // The very first step starts from bodies that touch everywhere at zero gap; Newton has to
+  // find where they separate, which a small step does in a few iterations. It grows back
+  // to the nominal size after pairs of converged steps.
+  if (step_count_ == 0) {
+    h = nominal / 8;
+    level = 3;
+  }
   while (done < 1.0 - 1e-12) {
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
