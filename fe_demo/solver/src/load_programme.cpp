@@ -144,7 +144,7 @@ void ContactProblem::freeze_for_release() {
     cell->get_dof_indices(dofs);
     for (unsigned i = 0; i < dofs.size(); ++i) {
       if (cell->material_id() == pad_material) {
-        constraints_.add_line(dofs[i]);
+        if (!constraints_.is_constrained(dofs[i])) constraints_.add_line(dofs[i]);  // dofs shared by cells come once
         continue;
       }
       const auto& X = support_points_[dofs[i]];
@@ -155,7 +155,7 @@ void ContactProblem::freeze_for_release() {
       }
     }
   }
-  constraints_.add_line(pin);
+  if (!constraints_.is_constrained(pin)) constraints_.add_line(pin);
   constraints_.close();
 }
 
