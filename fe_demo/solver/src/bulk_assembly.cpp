@@ -105,10 +105,7 @@ void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_ma
       throw friction_law::NumericalError(where.str());
     }
     for (unsigned i = 0; i < n; ++i) internal_force_(dofs[i]) += r(i);
-    if (with_matrix)
-      constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
-    else
-      constraints_.distribute_local_to_global(r, dofs, residual_);
+    add_local(k, r, dofs, with_matrix);
   }
 }
 

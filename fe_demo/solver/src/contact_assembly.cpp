@@ -20,6 +20,18 @@ std::array<double, 3> face_shape(double xi) {
 
 using Tool = std::variant<contact::PunchSurface, contact::CylinderSurface, contact::PlaneSurface>;
 
+// What a point keeps of a kernel's result: the trial state and the numbers the tables report.
+template <class Result>
+void record(ContactPoint& p, const Result& res) {
+  p.trial = res.trial;
+  p.gap = res.gap;
+  p.pressure = res.pressure;
+  p.traction = res.traction;
+  p.mu = res.mu;
+  p.law_status = res.law_status;
+  p.active = res.active;
+}
+
 Tool current_tool(const ToolScene& tool, const Eigen::Vector2d& displacement) {
   const Eigen::Vector2d p = Eigen::Vector2d(tool.position[0], tool.position[1]) + displacement;
   switch (tool.shape) {
@@ -61,13 +73,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     }
     const auto& friction = p.frictional ? rigid_friction_.settings : frictionless;
     const auto res = std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
-    p.trial = res.trial;
-    p.gap = res.gap;
-    p.pressure = res.pressure;
-    p.traction = res.traction;
-    p.mu = res.mu;
-    p.law_status = res.law_status;
-    p.active = res.active;
+    record(p, res);
     p.position = in.x;
     p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
     if (!res.active) continue;
@@ -80,10 +86,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
         for (unsigned b = 0; b < 3; ++b)
           for (unsigned d = 0; d < 2; ++d) k(2 * a + c, 2 * b + d) = -N[a] * N[b] * res.dforce_dx(c, d);
       }
-    if (with_matrix)
-      constraints_.distribute_local_to_global(k, r, face.dofs, matrix_, residual_);
-    else
-      constraints_.distribute_local_to_global(r, face.dofs, residual_);
+    add_local(k, r, face.dofs, with_matrix);
   }
 }
 
@@ -123,13 +126,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           p.weight,
                                           scene_.deformable_contact.penalty};
     const auto res = contact::segment_contact_point(in, deformable_friction_.settings, p.committed);
-    p.trial = res.trial;
-    p.gap = res.gap;
-    p.pressure = res.pressure;
-    p.traction = res.traction;
-    p.mu = res.mu;
-    p.law_status = res.law_status;
-    p.active = res.active;
+    record(p, res);
     if (!res.active) continue;
     for (unsigned i = 0; i < 6; ++i) {
       dofs[i] = face.dofs[i];
@@ -140,10 +137,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
       contact_force_(dofs[i]) += res.force[i];
       for (unsigned j = 0; j < 12; ++j) k(i, j) = -res.dforce_du(i, j);
     }
-    if (with_matrix)
-      constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
-    else
-      constraints_.distribute_local_to_global(r, dofs, residual_);
+    add_local(k, r, dofs, with_matrix);
   }
 }
 

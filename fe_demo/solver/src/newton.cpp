@@ -30,6 +30,16 @@ void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& 
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
 }
 
+// A cell's or contact point's residual (and tangent) into the global system, with the Dirichlet
+// dofs eliminated.
+void ContactProblem::add_local(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
+                               const std::vector<dealii::types::global_dof_index>& dofs, bool with_matrix) {
+  if (with_matrix)
+    constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
+  else
+    constraints_.distribute_local_to_global(r, dofs, residual_);
+}
+
 double ContactProblem::residual_norm() const { return residual_.l2_norm(); }
 
 void ContactProblem::apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const {

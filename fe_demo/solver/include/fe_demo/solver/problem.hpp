@@ -133,6 +133,8 @@ class ContactProblem {
   // newton.cpp
   void assemble(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix);
   double residual_norm() const;
+  void add_local(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
+                 const std::vector<dealii::types::global_dof_index>& dofs, bool with_matrix);
   StepReport solve_step(const LoadState& load);
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
