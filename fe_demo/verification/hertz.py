@@ -12,7 +12,6 @@ outside the tolerance.
 
     hertz.py RUN_DIR [--report JSON] [--figure PNG] [--load N_PER_M] [--tolerance FRACTION]
 """
-import argparse
 import os
 import sys
 
@@ -48,12 +47,8 @@ def step_measurement(run, h, half_model):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
-    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
-    ap.add_argument("--figure", help="PNG to write (default RUN_DIR/hertz.png)")
+    ap = report.argument_parser(__doc__, "hertz", 0.05)
     ap.add_argument("--load", type=float, default=1000.0, help="target P on the full cylinder [N/m] (1 N/mm)")
-    ap.add_argument("--tolerance", type=float, default=0.05)
     args = ap.parse_args()
     run = Run(args.run_dir)
 

@@ -13,7 +13,6 @@ sqrt(1 - Q/(mu P)) at that step's own Q/(mu P). Writes verification.json and the
 
     mindlin.py RUN_DIR [--report JSON] [--figure PNG] [--ratio Q_OVER_MU_P] [--tolerance FRACTION]
 """
-import argparse
 import math
 import os
 import sys
@@ -57,12 +56,8 @@ def step_measurement(run, h):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
-    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
-    ap.add_argument("--figure", help="PNG to write (default RUN_DIR/mindlin.png)")
+    ap = report.argument_parser(__doc__, "mindlin", 0.10)
     ap.add_argument("--ratio", type=float, default=0.5, help="target Q/(mu P)")
-    ap.add_argument("--tolerance", type=float, default=0.10)
     args = ap.parse_args()
     run = Run(args.run_dir)
     G, nu = run.number("Pad/shear modulus"), run.number("Pad/Poisson's ratio")

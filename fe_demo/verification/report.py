@@ -4,6 +4,7 @@ measured, expected and relative_error are objects keyed by quantity (one key for
 a and p0 for Hertz) so that every scene's file is read the same way; passed is true when every
 quantity's |relative_error| is within the tolerance.
 """
+import argparse
 import json
 import os
 import sys
@@ -43,3 +44,13 @@ def write(path, scene, measured, expected, tolerance, details=None, units=None, 
 
 def exit_with(passed):
     sys.exit(0 if passed else 1)
+
+
+def argument_parser(doc, scene, tolerance):
+    """The options every post-processor takes; a scene adds its own to the parser returned."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run_dir")
+    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
+    ap.add_argument("--figure", help=f"PNG to write (default RUN_DIR/{scene}.png)")
+    ap.add_argument("--tolerance", type=float, default=tolerance)
+    return ap

@@ -11,7 +11,6 @@ mu_s at the mean contact pressure (friction-law eval), constant for Coulomb.
 
     sliding_block.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
 """
-import argparse
 import os
 import sys
 
@@ -24,11 +23,7 @@ from run_data import Run  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
-    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
-    ap.add_argument("--figure", help="PNG to write (default RUN_DIR/sliding_block.png)")
-    ap.add_argument("--tolerance", type=float, default=0.01)
+    ap = report.argument_parser(__doc__, "sliding_block", 0.01)
     ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
     args = ap.parse_args()
     run = Run(args.run_dir)

@@ -13,7 +13,6 @@ when |u*/delta_l - 1| exceeds the tolerance (5 %).
 
     stick.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
 """
-import argparse
 import os
 import sys
 
@@ -30,11 +29,7 @@ def mean_slide(points):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
-    ap.add_argument("--report", help="verification.json to write (default RUN_DIR/verification.json)")
-    ap.add_argument("--figure", help="PNG to write (default RUN_DIR/stick.png)")
-    ap.add_argument("--tolerance", type=float, default=0.05)
+    ap = report.argument_parser(__doc__, "stick", 0.05)
     ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
     args = ap.parse_args()
     run = Run(args.run_dir)
