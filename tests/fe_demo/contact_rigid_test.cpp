@@ -229,3 +229,36 @@ TEST(FeContactRigid, BadInputIsRefused) {
 }
 
 } // namespace
+
+// While the solver holds the contact set (contact_activity.hpp), a held-closed point keeps the
+// penalty spring across g = 0 (a tensile pressure, no friction) and a held-open point carries
+// nothing however deep it is: the force is then a smooth function of x on either side.
+TEST(FeContactRigid, HeldClosedPointPullsWithThePenaltyAndNoFriction) {
+  const fc::LawHandle law = fc::load_law(coulomb_file);
+  const fc::PlaneSurface die{0.0};
+  const double g = 2e-6;
+  const Eigen::Vector2d x{0.01, g};
+  fc::RigidContactInput in = input_at(x, x - Eigen::Vector2d{1e-6, 0.0});
+  in.activity = fc::Activity::held_closed;
+  const fc::RigidContactResult r = fc::rigid_contact_point(die, in, settings_for(law.get()), {});
+  ASSERT_TRUE(r.active);
+  EXPECT_DOUBLE_EQ(r.pressure, -penalty * g);
+  EXPECT_EQ(r.traction, 0.0);
+  EXPECT_DOUBLE_EQ(r.force.y(), -weight * penalty * g);  // pulls the body back onto the die
+  EXPECT_EQ(r.force.x(), 0.0);
+  EXPECT_DOUBLE_EQ(r.dforce_dx(1, 1), -weight * penalty);
+  EXPECT_EQ(r.mu, 0.0);
+}
+
+TEST(FeContactRigid, HeldOpenPointCarriesNothingWhenPenetrating) {
+  const fc::LawHandle law = fc::load_law(coulomb_file);
+  const fc::PlaneSurface die{0.0};
+  const Eigen::Vector2d x{0.01, -5e-6};
+  fc::RigidContactInput in = input_at(x, x);
+  in.activity = fc::Activity::held_open;
+  const fc::RigidContactResult r = fc::rigid_contact_point(die, in, settings_for(law.get()), {});
+  EXPECT_FALSE(r.active);
+  EXPECT_DOUBLE_EQ(r.gap, -5e-6);  // the gap is still measured: the solver checks the held state with it
+  EXPECT_EQ(r.force.norm(), 0.0);
+  EXPECT_EQ(r.dforce_dx.norm(), 0.0);
+}

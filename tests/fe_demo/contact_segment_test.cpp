@@ -215,6 +215,33 @@ TEST(FeContactSegment, SeparatedPointIsInactive) {
   EXPECT_EQ(r.trial.slip.sliding, 0);
 }
 
+// Held by the solver (contact_activity.hpp): closed across g = 0 with a tensile pressure, no
+// friction and the exact tangent; open however deep.
+TEST(FeContactSegment, HeldClosedPointPullsWithTheExactTangent) {
+  const fc::LawHandle law = fc::load_law(coulomb_file);
+  fc::SegmentContactInput in = curved_case(-1e-6);
+  in.activity = fc::Activity::held_closed;
+  const fc::ContactPointState committed = in_contact_at(current_coordinate(in) - 1e-6);
+  const fc::SegmentContactResult r = fc::segment_contact_point(in, settings_for(law.get()), committed);
+  ASSERT_TRUE(r.active);
+  EXPECT_NEAR(r.pressure, -penalty * 1e-6, 1e-6 * penalty * 1e-6);
+  EXPECT_EQ(r.traction, 0.0);
+  double sum_y = 0.0;
+  for (int a = 0; a < 6; ++a) sum_y += r.force[2 * a + 1];
+  EXPECT_NEAR(sum_y, 0.0, 1e-12 * weight * penalty * 1e-6);  // still action and reaction
+  expect_exact_tangent(in, settings_for(law.get()), committed, 1e-10, "held closed at g > 0");
+}
+
+TEST(FeContactSegment, HeldOpenPointCarriesNothingWhenPenetrating) {
+  fc::SegmentContactInput in = curved_case(1e-5);
+  in.activity = fc::Activity::held_open;
+  const fc::SegmentContactResult r = fc::segment_contact_point(in, {}, {});
+  EXPECT_FALSE(r.active);
+  EXPECT_NEAR(r.gap, -1e-5, 1e-14);
+  EXPECT_EQ(force_vector(r).norm(), 0.0);
+  EXPECT_EQ(r.dforce_du.norm(), 0.0);
+}
+
 TEST(FeContactSegment, FrictionOpposesTheSlipOverTheMaster) {
   // The slave point's projection moved +10 um along the master (t = +x) since the last step:
   // the slave is held back (-x), the master is dragged along (+x).

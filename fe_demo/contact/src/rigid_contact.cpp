@@ -1,5 +1,7 @@
 #include "fe_demo/contact/rigid_contact.hpp"
 
+#include "fe_demo/contact/contact_activity.hpp"
+
 #include "friction_law/model/input_error.hpp"
 
 #include <cmath>
@@ -52,14 +54,14 @@ RigidContactResult contact_point(const Surface& surface, const RigidContactInput
   r.tangent = value_of(sp.tangent);
   r.dforce_dx.setZero();
   r.force.setZero();
-  if (!(sp.gap.value <= 0.0)) {
+  if (!is_closed(sp.gap.value, in.activity)) {
     r.trial = released(committed);
     r.law_status = FRICTION_LAW_OK;
     require_finite_result(r);
     return r;
   }
 
-  const D pressure = -in.penalty * sp.gap;
+  const D pressure = -in.penalty * sp.gap;  // < 0 only when held closed at g > 0
   const Vec2<double> relative_motion = to_vec2(in.x_start + in.rigid_increment);
   const D slip = dot(sp.tangent, x - relative_motion);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);

@@ -1,6 +1,7 @@
 #include "fe_demo/contact/segment_contact.hpp"
 
 #include "quadratic_segment.hpp"
+#include "fe_demo/contact/contact_activity.hpp"
 #include "friction_law/model/input_error.hpp"
 
 #include <cmath>
@@ -156,12 +157,12 @@ SegmentContactResult segment_contact_point(const SegmentContactInput& in, const 
   r.trial = released(committed);
   r.trial.master_segment = in.master_segment;
   r.trial.master_coordinate = m.coordinate.value;
-  if (!(m.gap.value <= 0.0)) {
+  if (!is_closed(m.gap.value, in.activity)) {
     require_finite_result(r);
     return r;
   }
 
-  const D pressure = -in.penalty * m.gap;
+  const D pressure = -in.penalty * m.gap;  // < 0 only when held closed at g > 0
   const D slip = committed.active ? m.stretch * (m.coordinate - committed.master_coordinate) : D::constant(0.0);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);
   const D tau = traction_dual(f, pressure, slip);

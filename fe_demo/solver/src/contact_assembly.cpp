@@ -30,6 +30,7 @@ void record(ContactPoint& p, const Result& res) {
   p.mu = res.mu;
   p.law_status = res.law_status;
   p.active = res.active;
+  p.has_partner = true;
 }
 
 Tool current_tool(const ToolScene& tool, const Eigen::Vector2d& displacement) {
@@ -66,7 +67,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto x0 = current_nodes(face, committed_solution_);
     const auto N = face_shape(face_quadrature_.point(p.q)[0]);
     contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
-                                  scene_.rigid_contact.penalty};
+                                  scene_.rigid_contact.penalty, activity_of(p)};
     for (unsigned a = 0; a < 3; ++a) {
       in.x += N[a] * x[a];
       in.x_start += N[a] * x0[a];
@@ -111,6 +112,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
     if (hit.index < 0) {  // beyond the master's ends: open, spring released
       p.trial = contact::released(p.committed);
       p.active = false;
+      p.has_partner = false;
       p.gap = hit.gap;
       p.pressure = p.traction = p.mu = 0.0;
       continue;
@@ -124,7 +126,8 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           hit.index,
                                           hit.xi,
                                           p.weight,
-                                          scene_.deformable_contact.penalty};
+                                          scene_.deformable_contact.penalty,
+                                          activity_of(p)};
     const auto res = contact::segment_contact_point(in, deformable_friction_.settings, p.committed);
     record(p, res);
     if (!res.active) continue;
@@ -137,7 +140,10 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
       contact_force_(dofs[i]) += res.force[i];
       for (unsigned j = 0; j < 12; ++j) k(i, j) = -res.dforce_du(i, j);
     }
-    add_local(k, r, dofs, with_matrix);
+    // A pairing outside the sparsity pattern: its tangent waits for the rebuilt pattern (assemble()).
+    const bool in_pattern = is_coupled(p.face, static_cast<unsigned>(hit.index));
+    if (with_matrix && !in_pattern) missing_couplings_.emplace_back(p.face, static_cast<unsigned>(hit.index));
+    add_local(k, r, dofs, with_matrix && in_pattern);
   }
 }
 

@@ -25,6 +25,10 @@ void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& 
     assemble_release_forces(load);
   else
     assemble_contact(u, load, with_matrix);
+  if (with_matrix && couple_missing_pairs()) {  // a new slave-master pairing: assemble again into the wider pattern
+    assemble(u, load, with_matrix);
+    return;
+  }
   if (verbose_)
     std::fprintf(stderr, "  [bulk %.3f s, contact %.3f s]", std::chrono::duration<double>(t1 - t0).count(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
@@ -47,8 +51,54 @@ void ContactProblem::apply_prescribed(dealii::Vector<double>& u, const LoadState
   for (const auto& [dof, kind] : fixed_dofs_) u(dof) = kind == 0 ? 0.0 : load.boundary_displacement(kind - 1);
 }
 
+// Stores the residual norm in the report and says whether it is within the tolerance, relative
+// to the larger of the internal and the contact force norms.
+bool ContactProblem::within_tolerance(StepReport& rep) const {
+  rep.residual = residual_norm();
+  const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
+  if (verbose_) {
+    std::fprintf(stderr, "\n  Newton %u%s: |R| = %.3e (reference %.3e)", rep.iterations, contact_set_held_ ? " (set held)" : "",
+                 rep.residual, reference);
+    if (rep.iterations >= 6) {
+      unsigned worst = 0;
+      for (unsigned i = 0; i < residual_.size(); ++i)
+        if (std::abs(residual_(i)) > std::abs(residual_(worst))) worst = i;
+      std::fprintf(stderr, "  worst dof %u at (%.5g, %.5g): %.3e", worst, support_points_[worst][0], support_points_[worst][1],
+                   residual_(worst));
+    }
+  }
+  return rep.residual <= scene_.residual_tolerance * std::max(reference, 1e-9);
+}
+
+void ContactProblem::hold_contact_set(bool hold) {
+  contact_set_held_ = hold;
+  if (!hold) return;
+  for (auto* points : {&rigid_points_, &slave_points_})
+    for (auto& p : *points) p.held_closed = p.active;
+}
+
+unsigned ContactProblem::flip_violating_points() {
+  unsigned flipped = 0;
+  for (auto* points : {&rigid_points_, &slave_points_})
+    for (auto& p : *points) {
+      const double tolerance = scene_.contact_set_tolerance * p.element_size;
+      const bool flip = p.held_closed ? p.gap > tolerance : p.has_partner && p.gap < -tolerance;
+      if (!flip) continue;
+      p.held_closed = !p.held_closed;
+      ++flipped;
+    }
+  if (verbose_) std::fprintf(stderr, "  %u contact points flipped", flipped);
+  return flipped;
+}
+
+contact::Activity ContactProblem::activity_of(const ContactPoint& p) const {
+  if (!contact_set_held_) return contact::Activity::by_gap;
+  return p.held_closed ? contact::Activity::held_closed : contact::Activity::held_open;
+}
+
 StepReport ContactProblem::solve_step(const LoadState& load) {
   StepReport rep;
+  hold_contact_set(false);
   // Predictor: the last converged increment, scaled to this step, when the step continues in
   // the same direction; it starts Newton near the new contact set instead of at the old one.
   solution_ = committed_solution_;
@@ -64,23 +114,25 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
       assemble(solution_, load, true);
     }
     for (rep.iterations = 0; rep.iterations <= scene_.max_newton_iterations; ++rep.iterations) {
-      rep.residual = residual_norm();
-      const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
-      if (!std::isfinite(rep.residual)) {
+      if (!std::isfinite(residual_norm())) {
         rep.failure = "the residual is not finite";
         return rep;
       }
-      if (verbose_) std::fprintf(stderr, "\n  Newton %u: |R| = %.3e (reference %.3e)", rep.iterations, rep.residual, reference);
-      if (verbose_ && rep.iterations >= 6) {
-        unsigned worst = 0;
-        for (unsigned i = 0; i < residual_.size(); ++i)
-          if (std::abs(residual_(i)) > std::abs(residual_(worst))) worst = i;
-        std::fprintf(stderr, "  worst dof %u at (%.5g, %.5g): %.3e", worst, support_points_[worst][0], support_points_[worst][1],
-                     residual_(worst));
-      }
-      if (rep.residual <= scene_.residual_tolerance * std::max(reference, 1e-9)) {
-        rep.converged = true;
-        return rep;
+      if (within_tolerance(rep)) {
+        if (!contact_set_held_) {
+          rep.converged = true;
+          return rep;
+        }
+        // Converged with the contact set held: it stands unless some point's gap contradicts its
+        // held state by more than the contact set tolerance; those points flip and Newton goes on.
+        if (flip_violating_points() == 0) {
+          rep.converged = true;
+          return rep;
+        }
+        assemble(solution_, load, true);
+      } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
+                 rep.iterations >= scene_.hold_contact_set_after) {
+        hold_contact_set(true);
       }
       if (rep.iterations == scene_.max_newton_iterations) break;
       const auto t_solve = std::chrono::steady_clock::now();
@@ -115,6 +167,11 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
         have_matrix = false;
       }
       if (verbose_ && alpha < 1.0) std::fprintf(stderr, "  line search alpha = %g", alpha);
+      if (verbose_) {
+        dealii::Vector<double> increment = trial;
+        increment -= committed_solution_;
+        std::fprintf(stderr, "  |du|max %.3e of increment %.3e", alpha * du.linfty_norm(), increment.linfty_norm());
+      }
       solution_ = trial;
       if (!have_matrix) assemble(solution_, load, true);
     }

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 namespace fe_demo::solver {
 namespace {
@@ -187,24 +186,57 @@ void ContactProblem::setup_contact_faces() {
   point_was_out_of_range_.assign(rigid_points_.size() + slave_points_.size(), 0);
 }
 
-// The cell couplings plus every slave-face dof with every master-face dof: which master face a
-// slave point sees changes during the run, and the pattern must hold all of them before the
-// matrix is built.
+// The cell couplings plus, for each slave face, the master faces it may touch. A slave face
+// starts coupled to the master faces whose reference x-range lies within one slave face length
+// of its own; a pairing found later during the run is added by couple() and the pattern rebuilt.
+// Coupling every slave dof with every master dof instead makes a dense block that the direct
+// solver has to factor.
 void ContactProblem::setup_sparsity() {
+  coupled_masters_.assign(slave_faces_.size(), {});
+  for (unsigned s = 0; s < slave_faces_.size(); ++s) {
+    const auto& S = slave_faces_[s].reference_nodes;
+    const double lo = std::min(S[0].x(), S[1].x()), hi = std::max(S[0].x(), S[1].x()), margin = hi - lo;
+    for (unsigned m = 0; m < master_faces_.size(); ++m) {
+      const auto& M = master_faces_[m].reference_nodes;
+      if (std::max(M[0].x(), M[1].x()) >= lo - margin && std::min(M[0].x(), M[1].x()) <= hi + margin)
+        coupled_masters_[s].push_back(m);
+    }
+  }
+  build_sparsity();
+}
+
+void ContactProblem::build_sparsity() {
   dealii::DynamicSparsityPattern dsp(dof_handler_.n_dofs());
   dealii::DoFTools::make_sparsity_pattern(dof_handler_, dsp, constraints_, false);
-  std::set<dealii::types::global_dof_index> slave, master;
-  for (const auto& f : slave_faces_) slave.insert(f.dofs.begin(), f.dofs.end());
-  for (const auto& f : master_faces_) master.insert(f.dofs.begin(), f.dofs.end());
-  for (auto s : slave)
-    for (auto m : master) {
-      dsp.add(s, m);
-      dsp.add(m, s);
-    }
-  for (auto a : master)
-    for (auto b : master) dsp.add(a, b);
+  for (unsigned s = 0; s < slave_faces_.size(); ++s)
+    for (unsigned m : coupled_masters_[s])
+      for (auto a : slave_faces_[s].dofs)
+        for (auto b : master_faces_[m].dofs) {
+          dsp.add(a, b);
+          dsp.add(b, a);
+        }
   sparsity_.copy_from(dsp);
   matrix_.reinit(sparsity_);
+}
+
+bool ContactProblem::is_coupled(unsigned slave_face, unsigned master_face) const {
+  const auto& m = coupled_masters_[slave_face];
+  return std::find(m.begin(), m.end(), master_face) != m.end();
+}
+
+// Adds the pairings the last assembly found outside the pattern (with the neighbouring master
+// faces, which the point reaches next) and rebuilds it; false when there were none.
+bool ContactProblem::couple_missing_pairs() {
+  if (missing_couplings_.empty()) return false;
+  for (const auto& [s, m] : missing_couplings_)
+    for (int d = -1; d <= 1; ++d) {
+      const int n = static_cast<int>(m) + d;
+      if (n < 0 || n >= static_cast<int>(master_faces_.size())) continue;
+      if (!is_coupled(s, static_cast<unsigned>(n))) coupled_masters_[s].push_back(static_cast<unsigned>(n));
+    }
+  missing_couplings_.clear();
+  build_sparsity();
+  return true;
 }
 
 void ContactProblem::setup_friction() {

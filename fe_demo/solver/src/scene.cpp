@@ -101,6 +101,12 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("residual tolerance", "1e-6", Double(1e-14, 1e-2), "residual norm relative to the internal force norm");
   prm.declare_entry("max cutbacks", "6", Integer(0, 30), "halvings of a step before the run stops");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
+  prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
+                    "Newton iterations after which the set of closed contact points is held fixed until converged,"
+                    " then checked (0: never)");
+  prm.declare_entry("contact set tolerance", "1e-4", Double(0.0, 1.0),
+                    "a held contact point is flipped when its gap violates the held state by more than this"
+                    " fraction of its element size (tension when closed, penetration when open)");
   prm.declare_entry("output every", "0", Integer(0, 100000), "VTU every n steps (0: stage ends only)");
   prm.leave_subsection();
 }
@@ -216,6 +222,8 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.residual_tolerance = prm.get_double("residual tolerance");
   s.max_cutbacks = static_cast<unsigned>(prm.get_integer("max cutbacks"));
   s.line_search = prm.get_bool("line search");
+  s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
+  s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));
   prm.leave_subsection();
 }

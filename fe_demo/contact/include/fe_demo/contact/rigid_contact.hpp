@@ -4,7 +4,8 @@
 //
 //   active   g <= 0 (g = 0 included: at the start of the first step the gaps are exactly 0
 //            and the penalty stiffness must already be in the tangent);
-//   pressure p = -penalty g >= 0;
+//            or as held by the solver (contact_activity.hpp);
+//   pressure p = -penalty g (>= 0 unless held closed at g > 0, where friction is open);
 //   slip     Delta gamma = t(x) . ((x - x_start) - rigid_increment): the motion of the body
 //            point relative to the tool over the increment, along the tangent at the current x;
 //   force    f = weight (p n - tau t) on the deformable body [N/m, per unit thickness], with
@@ -12,6 +13,7 @@
 //            relative slip; the tool gets -f.
 // The tangent df/dx is the exact derivative of f (dual numbers through the geometry, the chain
 // rule through the friction update), including the turning of n and t with x.
+#include "fe_demo/contact/contact_activity.hpp"
 #include "fe_demo/contact/contact_point_state.hpp"
 #include "fe_demo/contact/friction.hpp"
 #include "fe_demo/contact/rigid_surface.hpp"
@@ -28,6 +30,7 @@ struct RigidContactInput {
                                    // a constant of the point (not differentiated): p is the force per
                                    // reference length, so pass a reference-configuration weight
   double penalty;                  // epsilon_N [Pa/m], > 0
+  Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
 struct RigidContactResult {

@@ -13,7 +13,8 @@
 //   slave point  x_s = sum_a N_a(xi_s) y_a (slave face nodes, xi_s fixed: a quadrature point);
 //   projection   xi_m: (x_s - x_m(xi_m)) . x_m'(xi_m) = 0, Newton in doubles, then two Newton
 //                steps in Dual<12> so that xi_m carries its exact derivatives;
-//   gap          g = n . (x_s - x_m(xi_m)), active when g <= 0, pressure p = -penalty g;
+//   gap          g = n . (x_s - x_m(xi_m)), active when g <= 0, pressure p = -penalty g (or as held by the
+//                solver, contact_activity.hpp: then p < 0 at g > 0 is possible, friction open);
 //   slip         Delta gamma = lambda (S(xi_m) - S_committed), S the reference coordinate of
 //                the master material point (below), lambda = |x_m'|/|X_m'| the current stretch
 //                of the master at xi_m: the slip of the slave over the master material,
@@ -27,6 +28,7 @@
 // Degrees of freedom, in the order of `force` and `dforce_du`: slave nodes start, end, mid,
 // each (x, y), then the master nodes start, end, mid, each (x, y); they are the current node
 // coordinates, so d/du = d/dy (current = reference + displacement).
+#include "fe_demo/contact/contact_activity.hpp"
 #include "fe_demo/contact/contact_point_state.hpp"
 #include "fe_demo/contact/friction.hpp"
 
@@ -60,6 +62,7 @@ struct SegmentContactInput {
   double weight;                     // reference length * quadrature weight [m] (slave side), > 0;
                                      // constant (not differentiated): a reference-configuration weight
   double penalty;                    // epsilon_N [Pa/m], > 0
+  Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
 struct SegmentContactResult {

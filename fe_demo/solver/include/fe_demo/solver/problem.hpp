@@ -53,6 +53,8 @@ struct ContactPoint {
   double gap = 0.0, pressure = 0.0, traction = 0.0, mu = 0.0;
   int law_status = 0;
   bool active = false;
+  bool held_closed = false;  // its activity while the solver holds the contact set
+  bool has_partner = false;  // the last evaluation found a surface to measure the gap to
 };
 
 // A boundary face with its 3 (degree 2) nodes ordered start, end, mid so that the outward normal
@@ -112,6 +114,9 @@ class ContactProblem {
   void setup_system();
   void setup_constraints();
   void setup_sparsity();
+  void build_sparsity();
+  bool is_coupled(unsigned slave_face, unsigned master_face) const;
+  bool couple_missing_pairs();
   void setup_contact_faces();
   std::vector<ContactFace> faces_on(const std::vector<unsigned>& ids) const;
   void setup_friction();
@@ -138,6 +143,10 @@ class ContactProblem {
   StepReport solve_step(const LoadState& load);
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
+  bool within_tolerance(StepReport& rep) const;
+  void hold_contact_set(bool hold);
+  unsigned flip_violating_points();
+  contact::Activity activity_of(const ContactPoint& p) const;
 
   // load_programme.cpp
   bool advance(LoadState from, LoadState to, unsigned steps, unsigned stage);
@@ -175,10 +184,13 @@ class ContactProblem {
   dealii::Vector<double> solution_, committed_solution_, residual_, internal_force_;
   dealii::Vector<double> last_increment_;        // of the last converged step, for the predictor
   double predictor_scale_ = 0.0;                  // this step's size over that step's (0: no predictor)
+  bool contact_set_held_ = false;                 // contact activity held (contact_activity.hpp)
   dealii::Vector<double> contact_force_;         // nodal contact forces of the last assembly
   dealii::Vector<double> frozen_contact_force_;  // contact forces at the end of loading
 
   std::vector<ContactFace> rigid_faces_, slave_faces_, master_faces_;
+  std::vector<std::vector<unsigned>> coupled_masters_;            // per slave face: master faces in the pattern
+  std::vector<std::pair<unsigned, unsigned>> missing_couplings_;  // (slave, master) met outside it
   std::vector<ContactPoint> rigid_points_, slave_points_;
   PairFriction rigid_friction_, deformable_friction_;
 
