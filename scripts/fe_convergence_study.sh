@@ -25,11 +25,13 @@ run() {  # run NAME MESH STEPS
   if [[ -f "$dir/run.json" ]] && grep -q '"completed": true' "$dir/run.json"; then return 0; fi
   build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3" 2>"$dir.log" || true
 }
-run coarse "$out/meshes/coarse.msh" 16 &
-run fine "$out/meshes/fine.msh" 16
+# The scene's own step count (0.25 mm per nominal step) and half its step size.
+steps=$(sed -n 's/^ *set steps *= *\([0-9]*\).*/\1/p' "$scene" | head -1)
+run coarse "$out/meshes/coarse.msh" "$steps" &
+run fine "$out/meshes/fine.msh" "$steps"
 wait
-run default "$out/meshes/default.msh" 16 &
-run default_half_step "$out/meshes/default.msh" 32
+run default "$out/meshes/default.msh" "$steps" &
+run default_half_step "$out/meshes/default.msh" $((2 * steps))
 wait
 printf '%-18s %8s %12s %14s %9s %8s\n' run dofs "R_f loaded" "R_f springback" Newton "time"
 for r in coarse default fine default_half_step; do

@@ -9,11 +9,13 @@ Models: frictionless; Coulomb mu = 0.3; the thesis's published law (deladi2006_F
 and 7.2 at the scene's R_a and E); a law fitted for this scene (a sweep of the statistical model
 over the pressure box the Coulomb run reaches, at the pad's R_a and E). Every model runs with its
 own output folder; a finished model (run.json complete, same inputs) is not run again, so an
-interrupted comparison resumes where it stopped. Writes summary.json (SI units), prints a table,
+interrupted comparison resumes where it stopped (same inputs: the scene file, the law file, the
+fe-demo program and the overrides, compared by content). Writes summary.json (SI units), prints a table,
 and plots the strip profiles (PNG, gnuplot).
 """
 import argparse
 import concurrent.futures
+import hashlib
 import json
 import math
 import os
@@ -33,6 +35,11 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
+def file_digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
 def model_list(fitted_law):
     thesis = os.path.join(LAWS, "deladi2006_Fs_pn_Ra.json")
     models = [("frictionless", "none", True), ("coulomb_0.3", os.path.join(LAWS, "coulomb_0.3.json"), True),
@@ -45,7 +52,10 @@ def model_list(fitted_law):
 def run_model(args, name, law, with_delta, log):
     out = os.path.join(args.output, name)
     overrides = list(args.set) + [FRICTION + "law=" + law, FRICTION + "limiting displacement=" + ("true" if with_delta else "false")]
-    inputs = json.dumps({"scene": os.path.abspath(args.scene), "overrides": overrides}, sort_keys=True)
+    # What the run depends on: a finished run is reused only if none of it changed.
+    inputs = json.dumps({"scene": os.path.abspath(args.scene), "scene_sha256": file_digest(args.scene),
+                         "law_sha256": file_digest(law) if law != "none" else None,
+                         "fe_demo_sha256": file_digest(args.fe_demo), "overrides": overrides}, sort_keys=True)
     run_json = os.path.join(out, "run.json")
     stamp = os.path.join(out, "inputs.json")
     if os.path.exists(run_json) and os.path.exists(stamp) and open(stamp).read() == inputs:
@@ -141,27 +151,27 @@ def main():
     def log(msg):
         print(f"[compare {time.time() - t0:6.0f} s] {msg}", file=sys.stderr, flush=True)
 
-    # The Coulomb run first: its pressures set the scene law's box.
-    all_models = model_list("scene_law")
+    # The models with a fixed law start at once, the Coulomb run first: its pressures set the
+    # scene law's box, which is fitted while the others run; the two scene-law models follow.
     results = {}
-    coulomb = all_models[1]
-    results[coulomb[0]] = run_model(args, *coulomb, log)
-    finished[0] += 1
-    fitted = None
-    try:
-        p_min, p_max = pressure_box(os.path.join(args.output, coulomb[0]))
-        fitted = fit_scene_law(args, p_min, p_max, args.roughness, args.modulus, log)
-    except (OSError, ValueError, IndexError, subprocess.CalledProcessError) as e:
-        log(f"scene law not fitted: {e}")
-    models = [m for m in model_list(fitted) if m[0] != coulomb[0]]
+    fixed = model_list(None)
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futures = {pool.submit(run_model, args, *m, log): m[0] for m in models}
+        futures = {pool.submit(run_model, args, *m, log): m[0] for m in fixed}
+        coulomb = next(f for f, name in futures.items() if name == "coulomb_0.3")
+        coulomb.result()
+        fitted = None
+        try:
+            p_min, p_max = pressure_box(os.path.join(args.output, "coulomb_0.3"))
+            fitted = fit_scene_law(args, p_min, p_max, args.roughness, args.modulus, log)
+        except (OSError, ValueError, IndexError, subprocess.CalledProcessError) as e:
+            log(f"scene law not fitted: {e}")
+        for m in model_list(fitted)[len(fixed):]:
+            futures[pool.submit(run_model, args, *m, log)] = m[0]
         for fut in concurrent.futures.as_completed(futures):
             results[futures[fut]] = fut.result()
             finished[0] += 1
             elapsed = time.time() - t0
-            total = len(models) + 1
-            log(f"{finished[0]}/{total} models done, ETA {elapsed / finished[0] * (total - finished[0]):.0f} s")
+            log(f"{finished[0]}/{len(futures)} models done, ETA {elapsed / finished[0] * (len(futures) - finished[0]):.0f} s")
     order = [m[0] for m in model_list(fitted)]
     keys = ["name", "R_f_loaded", "R_f_springback", "p_max", "p_mean", "mu_mean", "out_of_range", "newton_iterations", "wall_time"]
     summary = {"scene": scene_name, "units": {"R_f": "m", "p": "Pa", "wall_time": "s"}, "models": []}

@@ -3,45 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
-#include <vector>
+
+#include "fe_demo_run.hpp"
 
 namespace {
 
-const std::string source = SOURCE_DIR;
-
-int run_fe_demo(const std::string& args) {
-  const std::string cmd = std::string(FE_DEMO_EXE) + " " + args + " 2>/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    for (const auto& h : header) std::getline(ss, row[h], ',');
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("static-friction-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
+using namespace fe_demo_run;
 
 // Uniaxial strain of the compressible neo-Hookean pad with the mean dilatation (homogeneous, so
 // Jbar = J = s): P_yy = G (s - 1/s) + lambda ln(s) / s, s the vertical stretch.
@@ -50,9 +20,9 @@ double uniaxial_strain_stress(double G, double nu, double s) {
   return G * (s - 1 / s) + lambda * std::log(s) / s;
 }
 
-TEST(FeSolver, ContactPatchTestGivesUniformClosedFormPressure) {
-  const std::string out = scratch("patch");
-  ASSERT_EQ(run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out), 0);
+void expect_uniform_closed_form_pressure(const std::string& name, const std::string& settings) {
+  const std::string out = scratch(name);
+  ASSERT_EQ(run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out + settings), 0);
   const auto rows = read_csv(out + "/contact_stage_1.csv");
   ASSERT_GT(rows.size(), 100u);
   const double height = 5e-3, top = -0.25e-3, G = 4.52e6, nu = 0.49;
@@ -67,14 +37,21 @@ TEST(FeSolver, ContactPatchTestGivesUniformClosedFormPressure) {
   std::filesystem::remove_all(out);
 }
 
+TEST(FeSolver, ContactPatchTestGivesUniformClosedFormPressure) { expect_uniform_closed_form_pressure("patch", ""); }
+
+// Holding the contact set from the first iteration (contact_activity.hpp) must not change the
+// converged answer: the held state is accepted only when no point contradicts it.
+TEST(FeSolver, ContactPatchTestIsTheSameWithTheContactSetHeld) {
+  expect_uniform_closed_form_pressure("patch_held", " --set 'Solver/hold contact set after=1'");
+}
+
 TEST(FeSolver, UnrecoverableNewtonFailureStopsWithTheLastConvergedState) {
   const std::string out = scratch("newton_failure");
   // One Newton iteration and one cut-back cannot reach equilibrium after the first step.
   const int code = run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out +
                                " --set 'Solver/max Newton iterations=1' --set 'Solver/max cutbacks=1'");
   EXPECT_EQ(code, 3);
-  std::ifstream run(out + "/run.json");
-  const std::string text((std::istreambuf_iterator<char>(run)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(out + "/run.json");
   EXPECT_NE(text.find("\"completed\": false"), std::string::npos) << text;
   EXPECT_NE(text.find("cut-backs"), std::string::npos) << text;
   EXPECT_TRUE(std::filesystem::exists(out + "/vtu/last_converged.vtu"));

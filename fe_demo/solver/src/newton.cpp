@@ -130,6 +130,7 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
           return rep;
         }
         assemble(solution_, load, true);
+        rep.residual = residual_norm();  // the line search compares with the flipped set's residual
       } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
                  rep.iterations >= scene_.hold_contact_set_after) {
         hold_contact_set(true);
