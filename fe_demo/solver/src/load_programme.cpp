@@ -73,6 +73,8 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     done += step;
     previous_step = step;
     total_iterations_ += rep.iterations;
+    if (rep.stalled) ++stalled_steps_;
+    worst_accepted_residual_ = std::max(worst_accepted_residual_, rep.residual / rep.reference);
     summarise_step(stage, stage - 1 + done, target, rep.iterations);
     if (scene_.output_every > 0 && step_count_ % scene_.output_every == 0) {
       write_vtu("step_" + std::to_string(step_count_));

@@ -56,6 +56,7 @@ void ContactProblem::apply_prescribed(dealii::Vector<double>& u, const LoadState
 bool ContactProblem::within_tolerance(StepReport& rep) const {
   rep.residual = residual_norm();
   const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
+  rep.reference = std::max(reference, 1e-9);
   if (verbose_) {
     std::fprintf(stderr, "\n  Newton %u%s: |R| = %.3e (reference %.3e)", rep.iterations, contact_set_held_ ? " (set held)" : "",
                  rep.residual, reference);
@@ -67,7 +68,15 @@ bool ContactProblem::within_tolerance(StepReport& rep) const {
                    residual_(worst));
     }
   }
-  return rep.residual <= scene_.residual_tolerance * std::max(reference, 1e-9);
+  return rep.residual <= scene_.residual_tolerance * rep.reference;
+}
+
+// Newton that has stalled a little above the residual tolerance (a contact point at the edge
+// of the contact zone switching with a tiny force) may accept the step at the looser stall
+// tolerance once it has iterated `stall iterations` times; run.json counts such steps.
+bool ContactProblem::stalled_within_tolerance(const StepReport& rep) const {
+  return scene_.stall_tolerance > 0.0 && rep.iterations >= scene_.stall_iterations &&
+         rep.residual <= scene_.stall_tolerance * rep.reference;
 }
 
 void ContactProblem::hold_contact_set(bool hold) {
@@ -131,6 +140,9 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
         }
         assemble(solution_, load, true);
         rep.residual = residual_norm();  // the line search compares with the flipped set's residual
+      } else if (stalled_within_tolerance(rep)) {
+        rep.converged = rep.stalled = true;
+        return rep;
       } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
                  rep.iterations >= scene_.hold_contact_set_after) {
         hold_contact_set(true);

@@ -145,6 +145,8 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["mu_mean"] = loaded_mu_mean_;
   j["out_of_range"] = out_of_range;
   j["newton_iterations"] = total_iterations_;
+  j["steps_accepted_at_stall_tolerance"] = stalled_steps_;
+  j["worst_accepted_relative_residual"] = worst_accepted_residual_;
   j["wall_time"] = wall_time;
   j["steps"] = step_count_;
   j["max_penetration_ratio"] = max_pen;

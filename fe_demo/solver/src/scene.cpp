@@ -100,6 +100,10 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("max Newton iterations", "30", Integer(1, 1000), "");
   prm.declare_entry("residual tolerance", "1e-6", Double(1e-14, 1e-2), "residual norm relative to the internal force norm");
   prm.declare_entry("max cutbacks", "6", Integer(0, 30), "halvings of a step before the run stops");
+  prm.declare_entry("stall tolerance", "0", Double(0.0, 1e-2),
+                    "after 'stall iterations', accept a step whose residual is below this (relative, as the"
+                    " residual tolerance) though above the residual tolerance (0: never)");
+  prm.declare_entry("stall iterations", "10", Integer(1, 1000), "Newton iterations before the stall tolerance applies");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
@@ -222,6 +226,8 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.residual_tolerance = prm.get_double("residual tolerance");
   s.max_cutbacks = static_cast<unsigned>(prm.get_integer("max cutbacks"));
   s.line_search = prm.get_bool("line search");
+  s.stall_tolerance = prm.get_double("stall tolerance");
+  s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));

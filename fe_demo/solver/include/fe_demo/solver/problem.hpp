@@ -78,8 +78,10 @@ struct LoadState {
 
 struct StepReport {
   bool converged = false;
+  bool stalled = false;     // accepted at the stall tolerance, not the residual tolerance
   unsigned iterations = 0;
   double residual = 0.0;
+  double reference = 0.0;   // the force norm the residual is compared with
   std::string failure;  // why Newton gave up
 };
 
@@ -144,6 +146,7 @@ class ContactProblem {
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
   bool within_tolerance(StepReport& rep) const;
+  bool stalled_within_tolerance(const StepReport& rep) const;
   void hold_contact_set(bool hold);
   unsigned flip_violating_points();
   contact::Activity activity_of(const ContactPoint& p) const;
@@ -198,6 +201,8 @@ class ContactProblem {
   LoadState committed_load_;
   std::vector<StepSummary> history_;
   unsigned total_iterations_ = 0;
+  unsigned stalled_steps_ = 0;          // steps accepted at the stall tolerance
+  double worst_accepted_residual_ = 0;  // largest |R| / reference of a converged step
   unsigned step_count_ = 0;
   unsigned out_of_range_points_ = 0;
   std::vector<char> point_was_out_of_range_;

@@ -89,6 +89,8 @@ struct Scene {
   double residual_tolerance = 1e-6;  // relative to the internal force norm
   unsigned max_cutbacks = 6;
   bool line_search = true;
+  double stall_tolerance = 0.0;     // relative residual accepted after stall_iterations (0: never)
+  unsigned stall_iterations = 10;
   unsigned hold_contact_set_after = 0;  // Newton iterations before the contact set is held (0: never)
   double contact_set_tolerance = 1e-4;  // gap violation that flips a held point, per element size
   unsigned output_every = 0;         // VTU every n converged steps (0: stage ends only)
