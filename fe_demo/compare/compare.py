@@ -26,6 +26,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LAWS = os.path.join(ROOT, "friction_law", "laws")
 FRICTION = "Deformable contact/Friction/"
+WITH_DELTA_L_FLOOR = "1e-7"  # delta_min [m] of the models with the law's delta_l
 
 
 def write_atomically(path, text):
@@ -40,6 +41,13 @@ def file_digest(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
+def law_has_delta_l(law):
+    if law == "none":
+        return False
+    with open(law) as f:
+        return "delta_l" in json.load(f)
+
+
 def model_list(fitted_law):
     thesis = os.path.join(LAWS, "deladi2006_Fs_pn_Ra.json")
     models = [("frictionless", "none", True), ("coulomb_0.3", os.path.join(LAWS, "coulomb_0.3.json"), True),
@@ -52,6 +60,10 @@ def model_list(fitted_law):
 def run_model(args, name, law, with_delta, log):
     out = os.path.join(args.output, name)
     overrides = list(args.set) + [FRICTION + "law=" + law, FRICTION + "limiting displacement=" + ("true" if with_delta else "false")]
+    if with_delta and law_has_delta_l(law):
+        # The C API floors delta_l at delta_min: the scene's 2.5 um, meant for the laws without
+        # delta_l, would hide the laws' own delta_l (0.2-1.7 um), so these models use 0.1 um.
+        overrides.append(FRICTION + "regularisation slip=" + WITH_DELTA_L_FLOOR)
     # What the run depends on: a finished run is reused only if none of it changed.
     inputs = json.dumps({"scene": os.path.abspath(args.scene), "scene_sha256": file_digest(args.scene),
                          "law_sha256": file_digest(law) if law != "none" else None,
