@@ -158,7 +158,7 @@ def main():
     args.output = args.output or os.path.join("results", scene_name)
     os.makedirs(args.output, exist_ok=True)
     t0 = time.time()
-    finished = [0]
+    finished = 0
 
     def log(msg):
         print(f"[compare {time.time() - t0:6.0f} s] {msg}", file=sys.stderr, flush=True)
@@ -181,9 +181,9 @@ def main():
             futures[pool.submit(run_model, args, *m, log)] = m[0]
         for fut in concurrent.futures.as_completed(futures):
             results[futures[fut]] = fut.result()
-            finished[0] += 1
+            finished += 1
             elapsed = time.time() - t0
-            log(f"{finished[0]}/{len(futures)} models done, ETA {elapsed / finished[0] * (len(futures) - finished[0]):.0f} s")
+            log(f"{finished}/{len(futures)} models done, ETA {elapsed / finished * (len(futures) - finished):.0f} s")
     order = [m[0] for m in model_list(fitted)]
     keys = ["name", "R_f_loaded", "R_f_springback", "p_max", "p_mean", "mu_mean", "out_of_range", "newton_iterations", "wall_time"]
     summary = {"scene": scene_name, "units": {"R_f": "m", "p": "Pa", "wall_time": "s"}, "models": []}

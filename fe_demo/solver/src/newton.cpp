@@ -128,13 +128,9 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
         return rep;
       }
       if (within_tolerance(rep)) {
-        if (!contact_set_held_) {
-          rep.converged = true;
-          return rep;
-        }
-        // Converged with the contact set held: it stands unless some point's gap contradicts its
+        // With the contact set held the state stands unless some point's gap contradicts its
         // held state by more than the contact set tolerance; those points flip and Newton goes on.
-        if (flip_violating_points() == 0) {
+        if (!contact_set_held_ || flip_violating_points() == 0) {
           rep.converged = true;
           return rep;
         }
