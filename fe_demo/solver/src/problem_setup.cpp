@@ -188,7 +188,7 @@ void ContactProblem::setup_contact_faces() {
 
 // The cell couplings plus, for each slave face, the master faces it may touch. A slave face
 // starts coupled to the master faces whose reference x-range lies within one slave face length
-// of its own; a pairing found later during the run is added by couple() and the pattern rebuilt.
+// of its own; a pairing found later during the run is added by couple_missing_pairs() and the pattern rebuilt.
 // Coupling every slave dof with every master dof instead makes a dense block that the direct
 // solver has to factor.
 void ContactProblem::setup_sparsity() {
@@ -224,8 +224,8 @@ bool ContactProblem::is_coupled(unsigned slave_face, unsigned master_face) const
   return std::find(m.begin(), m.end(), master_face) != m.end();
 }
 
-// Adds the pairings the last assembly found outside the pattern (with the neighbouring master
-// faces, which the point reaches next) and rebuilds it; false when there were none.
+// Adds the pairings the last assembly found outside the pattern (with the master faces next to
+// it in the list, usually its neighbours along the boundary) and rebuilds it; false when none.
 bool ContactProblem::couple_missing_pairs() {
   if (missing_couplings_.empty()) return false;
   for (const auto& [s, m] : missing_couplings_)
