@@ -10,7 +10,7 @@ packages=(
   gfortran valgrind
   gnuplot-nox fonts-dejavu-core python3
   openmpi-bin
-  libdeal.ii-dev gmsh
+  libdeal.ii-dev libsuitesparse-dev gmsh
 )
 
 missing=()

@@ -54,7 +54,7 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
-    const StepReport rep = solve_step(target);
+    const StepReport rep = solve_step(target, hold_contact_set_after(level));
     if (!rep.converged) {
       solution_ = committed_solution_;
       if (++level > scene_.max_cutbacks) {
@@ -88,6 +88,15 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     }
   }
   return true;
+}
+
+// Every attempt holds the contact set after 'hold contact set after' iterations; retries from the
+// 'hold contact set from cut-back' level on hold it after 5 when that key is 0. A held set ends the
+// cycling of a point that opens and closes at alternate iterations, which a smaller step does not.
+unsigned ContactProblem::hold_contact_set_after(unsigned cutback_level) const {
+  const unsigned from = scene_.hold_contact_set_from_cutback;
+  if (from == 0 || cutback_level < from) return scene_.hold_contact_set_after;
+  return scene_.hold_contact_set_after > 0 ? scene_.hold_contact_set_after : 5;
 }
 
 void ContactProblem::summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations) {

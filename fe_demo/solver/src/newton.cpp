@@ -4,8 +4,6 @@
 // committed state untouched, so the caller can cut the step and redo it.
 #include "fe_demo/solver/problem.hpp"
 
-#include <deal.II/lac/sparse_direct.h>
-
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -105,7 +103,8 @@ contact::Activity ContactProblem::activity_of(const ContactPoint& p) const {
   return p.held_closed ? contact::Activity::held_closed : contact::Activity::held_open;
 }
 
-StepReport ContactProblem::solve_step(const LoadState& load) {
+// hold_after: Newton iterations after which the contact set is held (0: never).
+StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after) {
   StepReport rep;
   hold_contact_set(false);
   // Predictor: the last converged increment, scaled to this step, when the step continues in
@@ -139,18 +138,16 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
       } else if (stalled_within_tolerance(rep)) {
         rep.converged = rep.stalled = true;
         return rep;
-      } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
-                 rep.iterations >= scene_.hold_contact_set_after) {
+      } else if (!contact_set_held_ && hold_after > 0 && rep.iterations >= hold_after) {
         hold_contact_set(true);
       }
       if (rep.iterations == scene_.max_newton_iterations) break;
       const auto t_solve = std::chrono::steady_clock::now();
-      dealii::SparseDirectUMFPACK direct;
-      direct.initialize(matrix_);
+      direct_solver_.factorize(matrix_);
       du = residual_;
-      direct.solve(du);
+      direct_solver_.solve(du);
       if (verbose_)
-        std::fprintf(stderr, "  (solve %.3f s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count());
+        std::fprintf(stderr, "  (solve %.3f s, %u analyses)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(), direct_solver_.symbolic_analyses());
       du *= -1.0;
       constraints_.distribute(du);
       // Full step first, with the tangent (usually accepted, then reused); halve on failure.

@@ -108,6 +108,10 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
                     " then checked (0: never)");
+  prm.declare_entry("hold contact set from cut-back", "0", Integer(0, 30),
+                    "from this cut-back of a step on, its retries hold the contact set after 'hold contact set"
+                    " after' iterations, or after 5 when that is 0: a rescue for a contact point that switches"
+                    " state at every iteration (0: never)");
   prm.declare_entry("contact set tolerance", "1e-4", Double(0.0, 1.0),
                     "a held contact point is flipped when its gap violates the held state by more than this"
                     " fraction of its element size (tension when closed, penetration when open)");
@@ -229,6 +233,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.stall_tolerance = prm.get_double("stall tolerance");
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
+  s.hold_contact_set_from_cutback = static_cast<unsigned>(prm.get_integer("hold contact set from cut-back"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));
   prm.leave_subsection();

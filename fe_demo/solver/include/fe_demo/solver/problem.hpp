@@ -11,6 +11,7 @@
 #include "fe_demo/contact/rigid_contact.hpp"
 #include "fe_demo/materials/j2_plasticity.hpp"
 #include "fe_demo/materials/neo_hookean.hpp"
+#include "fe_demo/solver/direct_solver.hpp"
 #include "fe_demo/solver/scene.hpp"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -142,7 +143,7 @@ class ContactProblem {
   double residual_norm() const;
   void add_local(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
                  const std::vector<dealii::types::global_dof_index>& dofs, bool with_matrix);
-  StepReport solve_step(const LoadState& load);
+  StepReport solve_step(const LoadState& load, unsigned hold_after);
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
   bool within_tolerance(StepReport& rep) const;
@@ -153,6 +154,7 @@ class ContactProblem {
 
   // load_programme.cpp
   bool advance(LoadState from, LoadState to, unsigned steps, unsigned stage);
+  unsigned hold_contact_set_after(unsigned cutback_level) const;
   void report_progress(unsigned stage, double fraction, unsigned iterations) const;
   bool release_strip();
   void summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations);
@@ -184,6 +186,7 @@ class ContactProblem {
   dealii::AffineConstraints<double> constraints_;
   dealii::SparsityPattern sparsity_;
   dealii::SparseMatrix<double> matrix_;
+  DirectSolver direct_solver_;
   dealii::Vector<double> solution_, committed_solution_, residual_, internal_force_;
   dealii::Vector<double> last_increment_;        // of the last converged step, for the predictor
   double predictor_scale_ = 0.0;                  // this step's size over that step's (0: no predictor)
