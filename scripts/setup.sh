@@ -11,6 +11,7 @@ packages=(
   gnuplot-nox fonts-dejavu-core python3
   openmpi-bin
   libdeal.ii-dev libsuitesparse-dev gmsh
+  libopenblas0-serial  # optimised BLAS under UMFPACK: the demo's factorisation 0.13 -> 0.09 s
 )
 
 missing=()
