@@ -2,11 +2,14 @@
 # Mesh and step-size convergence of the formed radius on the default scene, Coulomb 0.3 on the
 # strip-pad pair (docs/fe-demo.md, "Convergence"): three meshes made from
 # meshes/strip_bending.geo with gmsh, and the middle mesh with half the step size. Finished runs
-# (run.json complete) are kept, so an interrupted study resumes. Prints a table (mm, s).
-#   bash scripts/fe_convergence_study.sh [OUTPUT_DIR]   (default results/fe_convergence)
+# (run.json complete) are kept, so an interrupted study resumes. The contact penalty of both
+# pairs is scaled with the strip's element length (1e13 Pa/m at the default 0.5 mm), so that the
+# penetration stays the same fraction of the element size on every mesh. Prints a table (mm, s).
+#   bash scripts/fe_convergence_study.sh [OUTPUT_DIR [JOBS]]   (default results/fe_convergence, 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-results/fe_convergence}
+jobs=${2:-2}
 mkdir -p "$out/meshes"
 scene=fe_demo/scenes/strip_bending.prm
 # name: strip elements through the thickness and along the half length, pad elements across and down
@@ -20,18 +23,24 @@ for level in "${levels[@]}"; do
     mv "$mesh.tmp.msh" "$mesh"
   fi
 done
-run() {  # run NAME MESH STEPS
+run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
   local dir="$out/$1"
   if [[ -f "$dir/run.json" ]] && grep -q '"completed": true' "$dir/run.json"; then return 0; fi
-  build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3" 2>"$dir.log" || true
+  local penalty
+  penalty=$(python3 -c "print(f'{1e13 * $4 / 100:.4g}')")
+  build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3" \
+    --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty" 2>"$dir.log" || true
 }
-# The scene's own step count (0.25 mm per nominal step) and half its step size.
+# The scene's own step count (0.25 mm per nominal step) and half its step size; the longest run
+# (fine) first.
 steps=$(sed -n 's/^ *set steps *= *\([0-9]*\).*/\1/p' "$scene" | head -1)
-run coarse "$out/meshes/coarse.msh" "$steps" &
-run fine "$out/meshes/fine.msh" "$steps"
-wait
-run default "$out/meshes/default.msh" "$steps" &
-run default_half_step "$out/meshes/default.msh" $((2 * steps))
+runs=("fine $out/meshes/fine.msh $steps 200" "default_half_step $out/meshes/default.msh $((2 * steps)) 100"
+      "default $out/meshes/default.msh $steps 100" "coarse $out/meshes/coarse.msh $steps 50")
+for r in "${runs[@]}"; do
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n; done
+  # shellcheck disable=SC2086
+  run $r &
+done
 wait
 printf '%-18s %8s %12s %14s %9s %8s\n' run dofs "R_f loaded" "R_f springback" Newton "time"
 for r in coarse default fine default_half_step; do
