@@ -24,12 +24,18 @@ for level in "${levels[@]}"; do
   fi
 done
 run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
-  local dir="$out/$1"
-  if [[ -f "$dir/run.json" ]] && grep -q '"completed": true' "$dir/run.json"; then return 0; fi
-  local penalty
+  local dir="$out/$1" penalty
   penalty=$(python3 -c "print(f'{1e13 * $4 / 100:.4g}')")
-  build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3" \
-    --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty" 2>"$dir.log" || true
+  local cmd=(build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
+             --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty")
+  # A finished run is kept only if it was made by the same command from the same scene and program.
+  local stamp
+  stamp="$(printf '%s\n' "${cmd[@]}"; sha256sum "$scene" build/bin/fe-demo | cut -d' ' -f1)"
+  if [[ -f "$dir/run.json" && -f "$dir.stamp" ]] && grep -q '"completed": true' "$dir/run.json" &&
+     [[ "$(cat "$dir.stamp")" == "$stamp" ]]; then return 0; fi
+  rm -f "$dir.stamp"
+  "${cmd[@]}" 2>"$dir.log" || true
+  printf '%s\n' "$stamp" >"$dir.stamp.tmp" && mv "$dir.stamp.tmp" "$dir.stamp"
 }
 # The scene's own step count (0.25 mm per nominal step) and half its step size; the longest run
 # (fine) first.
