@@ -14,11 +14,11 @@ DefineConstant[
   t        = {0.7e-3, Name "Strip/thickness [m]"},
   L        = {50e-3,  Name "Strip/half length [m]"},
   n_thick  = {4,      Name "Strip/elements through the thickness"},
-  n_length = {100,    Name "Strip/elements along the half length"},
+  n_length = {50,     Name "Strip/elements along the half length"},
   W        = {60e-3,  Name "Pad/half width [m]"},
   D        = {50e-3,  Name "Pad/depth [m]"},
-  n_pad_x  = {60,     Name "Pad/elements across the half width"},
-  n_pad_y  = {30,     Name "Pad/elements through the depth"},
+  n_pad_x  = {30,     Name "Pad/elements across the half width"},
+  n_pad_y  = {15,     Name "Pad/elements through the depth"},
   grading  = {1.08,   Name "Pad/growth of the element height from the top down"}
 ];
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Mesh and step-size convergence of the formed radius on the default scene, Coulomb 0.3 on the
-# strip-pad pair (docs/fe-demo.md, "Convergence"): three meshes made from
-# meshes/strip_bending.geo with gmsh, and the middle mesh with half the step size. Finished runs
-# (run.json complete) are kept, so an interrupted study resumes. The contact penalty of both
-# pairs is scaled with the strip's element length (1e13 Pa/m at the default 0.5 mm), so that the
-# penetration stays the same fraction of the element size on every mesh. Prints a table (mm, s).
+# strip-pad pair (docs/fe-demo.md, "Convergence"): the scene's own mesh and two finer ones made
+# from meshes/strip_bending.geo with gmsh, the two coarser at half the step size as well.
+# Finished runs are kept when their command, scene and program are unchanged, so an interrupted
+# study resumes. The contact penalty of both pairs is scaled with the strip's element length
+# (5e12 Pa/m at the default 1 mm), so that the penetration stays the same fraction of the
+# element size on every mesh. Prints a table (mm, s).
 #   bash scripts/fe_convergence_study.sh [OUTPUT_DIR [JOBS]]   (default results/fe_convergence, 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +14,7 @@ jobs=${2:-2}
 mkdir -p "$out/meshes"
 scene=fe_demo/scenes/strip_bending.prm
 # name: strip elements through the thickness and along the half length, pad elements across and down
-levels=("coarse 4 50 30 15" "default 4 100 60 30" "fine 6 200 90 45")
+levels=("default 4 50 30 15" "medium 4 100 60 30" "fine 6 200 90 45")
 for level in "${levels[@]}"; do
   read -r name nt nl px py <<<"$level"
   mesh="$out/meshes/$name.msh"
@@ -25,7 +26,7 @@ for level in "${levels[@]}"; do
 done
 run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
   local dir="$out/$1" penalty
-  penalty=$(python3 -c "print(f'{1e13 * $4 / 100:.4g}')")
+  penalty=$(python3 -c "print(f'{5e12 * $4 / 50:.4g}')")
   local cmd=(build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
              --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty")
   # A finished run is kept only if it was made by the same command from the same scene and program.
@@ -40,16 +41,17 @@ run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
 # The scene's own step count (0.25 mm per nominal step) and half its step size; the longest run
 # (fine) first.
 steps=$(sed -n 's/^ *set steps *= *\([0-9]*\).*/\1/p' "$scene" | head -1)
-runs=("fine $out/meshes/fine.msh $steps 200" "default_half_step $out/meshes/default.msh $((2 * steps)) 100"
-      "default $out/meshes/default.msh $steps 100" "coarse $out/meshes/coarse.msh $steps 50")
+runs=("fine $out/meshes/fine.msh $steps 200" "medium_half_step $out/meshes/medium.msh $((2 * steps)) 100"
+      "medium $out/meshes/medium.msh $steps 100" "default_half_step $out/meshes/default.msh $((2 * steps)) 50"
+      "default $out/meshes/default.msh $steps 50")
 for r in "${runs[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs)); do wait -n; done
   # shellcheck disable=SC2086
   run $r &
 done
 wait
-printf '%-18s %8s %12s %14s %9s %8s\n' run dofs "R_f loaded" "R_f springback" Newton "time"
-for r in coarse default fine default_half_step; do
+printf '%-18s %8s %12s %14s %12s %9s %8s\n' run dofs "R_f loaded" "R_f springback" penetration Newton "time"
+for r in default default_half_step medium medium_half_step fine; do
   python3 - "$out/$r/run.json" "$r" <<'PY'
 import json, sys
 try:
@@ -57,7 +59,8 @@ try:
 except OSError:
     print(f"{sys.argv[2]:18s} (no result)"); sys.exit()
 f = lambda v: "-" if v is None else f"{v * 1e3:.3f}"
-print(f"{sys.argv[2]:18s} {d['dofs']:8d} {f(d['R_f_loaded']):>12s} {f(d['R_f_springback']):>14s} {d['newton_iterations']:9d} {d['wall_time']:8.0f}"
+pen = f"{100 * d['max_penetration_ratio']:.2f} %"
+print(f"{sys.argv[2]:18s} {d['dofs']:8d} {f(d['R_f_loaded']):>12s} {f(d['R_f_springback']):>14s} {pen:>12s} {d['newton_iterations']:9d} {d['wall_time']:8.0f}"
       + ("" if d["completed"] else "  (stopped)"))
 PY
 done

@@ -50,12 +50,25 @@ std::vector<Eigen::Vector2d> ContactProblem::current_nodes(const ContactFace& f,
   return x;
 }
 
+// While the strip is released both penalties fall to zero with the release (penalty_scale()).
 void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
-  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, with_matrix);
-  if (!slave_points_.empty()) assemble_deformable_contact(u, with_matrix);
+  const double scale = penalty_scale(load);
+  if (scale <= 0.0) {  // the end of the release: the strip is free
+    for (auto* points : {&rigid_points_, &slave_points_})
+      for (auto& p : *points) {
+        p.trial = contact::released(p.committed);
+        p.active = false;
+        p.pressure = p.traction = p.mu = 0.0;
+      }
+    return;
+  }
+  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, scale * scene_.rigid_contact.penalty, with_matrix);
+  if (!slave_points_.empty())
+    assemble_deformable_contact(u, scale * scene_.deformable_contact.penalty, !load.releasing, with_matrix);
 }
 
-void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
+void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, double penalty,
+                                            bool with_matrix) {
   const Tool tool = current_tool(scene_.tool, load.tool_displacement);
   const Eigen::Vector2d rigid_increment = load.tool_displacement - committed_load_.tool_displacement;
   const contact::FrictionSettings frictionless{};
@@ -67,12 +80,12 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto x0 = current_nodes(face, committed_solution_);
     const auto N = face_shape(face_quadrature_.point(p.q)[0]);
     contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
-                                  scene_.rigid_contact.penalty, activity_of(p)};
+                                  penalty, activity_of(p)};
     for (unsigned a = 0; a < 3; ++a) {
       in.x += N[a] * x[a];
       in.x_start += N[a] * x0[a];
     }
-    const auto& friction = p.frictional ? rigid_friction_.settings : frictionless;
+    const auto& friction = p.frictional && !load.releasing ? rigid_friction_.settings : frictionless;
     const auto res = std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
     record(p, res);
     p.position = in.x;
@@ -91,7 +104,10 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
   }
 }
 
-void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, bool with_matrix) {
+void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, double penalty, bool frictional,
+                                                 bool with_matrix) {
+  const contact::FrictionSettings frictionless{};
+  const auto& friction = frictional ? deformable_friction_.settings : frictionless;
   std::vector<contact::NodeTriple> segments;
   segments.reserve(master_faces_.size());
   for (const auto& f : master_faces_) {
@@ -126,9 +142,9 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           hit.index,
                                           hit.xi,
                                           p.weight,
-                                          scene_.deformable_contact.penalty,
+                                          penalty,
                                           activity_of(p)};
-    const auto res = contact::segment_contact_point(in, deformable_friction_.settings, p.committed);
+    const auto res = contact::segment_contact_point(in, friction, p.committed);
     record(p, res);
     if (!res.active) continue;
     for (unsigned i = 0; i < 6; ++i) {
@@ -145,12 +161,6 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
     if (with_matrix && !in_pattern) missing_couplings_.emplace_back(p.face, static_cast<unsigned>(hit.index));
     add_local(k, r, dofs, with_matrix && in_pattern);
   }
-}
-
-// While releasing, the contact forces of the end of loading act as dead loads scaled down to 0.
-void ContactProblem::assemble_release_forces(const LoadState& load) {
-  for (unsigned i = 0; i < residual_.size(); ++i)
-    if (!constraints_.is_constrained(i)) residual_(i) -= load.release_fraction * frozen_contact_force_(i);
 }
 
 }  // namespace fe_demo::solver

@@ -54,7 +54,7 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
-    const StepReport rep = solve_step(target, hold_contact_set_after(level));
+    const StepReport rep = solve_step(target);
     if (!rep.converged) {
       solution_ = committed_solution_;
       if (++level > scene_.max_cutbacks) {
@@ -88,15 +88,6 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     }
   }
   return true;
-}
-
-// Every attempt holds the contact set after 'hold contact set after' iterations; retries from the
-// 'hold contact set from cut-back' level on hold it after 5 when that key is 0. A held set ends the
-// cycling of a point that opens and closes at alternate iterations, which a smaller step does not.
-unsigned ContactProblem::hold_contact_set_after(unsigned cutback_level) const {
-  const unsigned from = scene_.hold_contact_set_from_cutback;
-  if (from == 0 || cutback_level < from) return scene_.hold_contact_set_after;
-  return scene_.hold_contact_set_after > 0 ? scene_.hold_contact_set_after : 5;
 }
 
 void ContactProblem::summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations) {
@@ -142,11 +133,10 @@ void ContactProblem::measure_loaded_state() {
   loaded_mu_mean_ = mu_count > 0 ? mu_sum / mu_count : 0.0;
 }
 
-// For springback the pad is frozen (all its dofs held), the strip's vertical rigid motion is
-// held at one mid-line node on the symmetry axis, and the contact forces of the end of loading
-// become dead loads that the release steps scale down to zero.
+// For springback the pad is frozen (all its dofs held) and the strip's vertical rigid motion is
+// held at one mid-line node on the symmetry axis; the release steps then take both contact
+// penalties down to zero (penalty_scale()).
 void ContactProblem::freeze_for_release() {
-  frozen_contact_force_ = contact_force_;
   std::vector<dealii::types::global_dof_index> dofs(fe_.n_dofs_per_cell());
   dealii::types::global_dof_index pin = dealii::numbers::invalid_dof_index;
   double best = 1e300;
@@ -168,6 +158,22 @@ void ContactProblem::freeze_for_release() {
   }
   if (!constraints_.is_constrained(pin)) constraints_.add_line(pin);
   constraints_.close();
+}
+
+// The contact penalties' factor: 1 while loading; while releasing it falls from 1 to 0 as the
+// release progress s = release_fraction goes from 1 to 0, geometrically over `release decades`:
+//   f(s) = (10^(D s) - 1) / (10^D - 1).
+// The contacts stay in place, without friction, and soften, so the strip springs back on a
+// yielding foundation that holds it throughout. Replacing the contact forces by loads (dead or turning with the faces)
+// was tried and fails: the strip carries axial forces of about 1e5 N/m from friction, far above
+// its Euler load as a free 50 mm cantilever (about 500 N/m), and without the contacts' stiffness
+// that equilibrium is unstable, so Newton cannot converge (docs/fe-demo.md). The strip leaves
+// the tools once the foundation, f times the penalty, is much softer than its bending stiffness
+// (EI/L^4, about 3e5 Pa/m), which 8 decades below 5e12 Pa/m reach.
+double ContactProblem::penalty_scale(const LoadState& load) const {
+  if (!load.releasing) return 1.0;
+  const double D = scene_.release_decades;
+  return (std::pow(10.0, D * load.release_fraction) - 1.0) / (std::pow(10.0, D) - 1.0);
 }
 
 bool ContactProblem::release_strip() {

@@ -19,10 +19,7 @@ void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& 
   contact_on_body_.setZero();
   assemble_bulk(u, with_matrix);
   const auto t1 = std::chrono::steady_clock::now();
-  if (load.releasing)
-    assemble_release_forces(load);
-  else
-    assemble_contact(u, load, with_matrix);
+  assemble_contact(u, load, with_matrix);
   if (with_matrix && couple_missing_pairs()) {  // a new slave-master pairing: assemble again into the wider pattern
     assemble(u, load, with_matrix);
     return;
@@ -103,8 +100,7 @@ contact::Activity ContactProblem::activity_of(const ContactPoint& p) const {
   return p.held_closed ? contact::Activity::held_closed : contact::Activity::held_open;
 }
 
-// hold_after: Newton iterations after which the contact set is held (0: never).
-StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after) {
+StepReport ContactProblem::solve_step(const LoadState& load) {
   StepReport rep;
   hold_contact_set(false);
   // Predictor: the last converged increment, scaled to this step, when the step continues in
@@ -138,7 +134,8 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       } else if (stalled_within_tolerance(rep)) {
         rep.converged = rep.stalled = true;
         return rep;
-      } else if (!contact_set_held_ && hold_after > 0 && rep.iterations >= hold_after) {
+      } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
+                 rep.iterations >= scene_.hold_contact_set_after) {
         hold_contact_set(true);
       }
       if (rep.iterations == scene_.max_newton_iterations) break;

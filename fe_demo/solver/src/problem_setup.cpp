@@ -84,7 +84,7 @@ void ContactProblem::setup_system() {
     }
   if (scene_.release && !has_strip) throw SceneError("Loading/release: true, but the mesh has no strip (material id 1)");
   const auto n = dof_handler_.n_dofs();
-  for (auto* v : {&solution_, &committed_solution_, &residual_, &internal_force_, &contact_force_, &frozen_contact_force_, &last_increment_}) v->reinit(n);
+  for (auto* v : {&solution_, &committed_solution_, &residual_, &internal_force_, &contact_force_, &last_increment_}) v->reinit(n);
 }
 
 // Dirichlet dofs: "fix" ones stay at zero, "drive" ones follow the load programme. Newton works

@@ -94,7 +94,10 @@ void declare_all(ParameterHandler& prm) {
   prm.enter_subsection("Loading");
   for (unsigned s = 1; s <= max_stages; ++s) declare_stage(prm, s);
   prm.declare_entry("release", "false", Bool(), "springback of the strip after the last stage");
-  prm.declare_entry("release steps", "4", Integer(1, 1000), "steps over which the contact forces are removed");
+  prm.declare_entry("release steps", "16", Integer(1, 1000), "steps over which the contact penalties fall to zero");
+  prm.declare_entry("release decades", "8", Double(1.0, 16.0),
+                    "decades over which the contact penalties fall geometrically during the release, before the"
+                    " last step takes them to zero");
   prm.leave_subsection();
   prm.enter_subsection("Solver");
   prm.declare_entry("max Newton iterations", "30", Integer(1, 1000), "");
@@ -108,10 +111,6 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
                     " then checked (0: never)");
-  prm.declare_entry("hold contact set from cut-back", "0", Integer(0, 30),
-                    "from this cut-back of a step on, its retries hold the contact set after 'hold contact set"
-                    " after' iterations, or after 5 when that is 0: a rescue for a contact point that switches"
-                    " state at every iteration (0: never)");
   prm.declare_entry("contact set tolerance", "1e-4", Double(0.0, 1.0),
                     "a held contact point is flipped when its gap violates the held state by more than this"
                     " fraction of its element size (tension when closed, penetration when open)");
@@ -223,6 +222,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   }
   s.release = prm.get_bool("release");
   s.release_steps = static_cast<unsigned>(prm.get_integer("release steps"));
+  s.release_decades = prm.get_double("release decades");
   prm.leave_subsection();
   if (s.stages.empty()) throw SceneError("Loading/Stage 1/steps: 0, at least one stage needs steps > 0");
   prm.enter_subsection("Solver");
@@ -233,7 +233,6 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.stall_tolerance = prm.get_double("stall tolerance");
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
-  s.hold_contact_set_from_cutback = static_cast<unsigned>(prm.get_integer("hold contact set from cut-back"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));
   prm.leave_subsection();

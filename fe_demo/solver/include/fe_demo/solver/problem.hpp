@@ -74,7 +74,7 @@ struct LoadState {
   Eigen::Vector2d tool_displacement = Eigen::Vector2d::Zero();
   Eigen::Vector2d boundary_displacement = Eigen::Vector2d::Zero();
   bool releasing = false;
-  double release_fraction = 1.0;
+  double release_fraction = 1.0;  // release progress s, 1 -> 0; the penalties follow penalty_scale()
 };
 
 struct StepReport {
@@ -133,9 +133,8 @@ class ContactProblem {
 
   // contact_assembly.cpp
   void assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix);
-  void assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix);
-  void assemble_deformable_contact(const dealii::Vector<double>& u, bool with_matrix);
-  void assemble_release_forces(const LoadState& load);
+  void assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, double penalty, bool with_matrix);
+  void assemble_deformable_contact(const dealii::Vector<double>& u, double penalty, bool frictional, bool with_matrix);
   std::vector<Eigen::Vector2d> current_nodes(const ContactFace& f, const dealii::Vector<double>& u) const;
 
   // newton.cpp
@@ -143,7 +142,7 @@ class ContactProblem {
   double residual_norm() const;
   void add_local(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
                  const std::vector<dealii::types::global_dof_index>& dofs, bool with_matrix);
-  StepReport solve_step(const LoadState& load, unsigned hold_after);
+  StepReport solve_step(const LoadState& load);
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
   bool within_tolerance(StepReport& rep) const;
@@ -154,12 +153,12 @@ class ContactProblem {
 
   // load_programme.cpp
   bool advance(LoadState from, LoadState to, unsigned steps, unsigned stage);
-  unsigned hold_contact_set_after(unsigned cutback_level) const;
   void report_progress(unsigned stage, double fraction, unsigned iterations) const;
   bool release_strip();
   void summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations);
   void measure_loaded_state();
   void freeze_for_release();
+  double penalty_scale(const LoadState& load) const;
   int stop_with_failure(double wall_time);
 
   // results.cpp
@@ -192,7 +191,6 @@ class ContactProblem {
   double predictor_scale_ = 0.0;                  // this step's size over that step's (0: no predictor)
   bool contact_set_held_ = false;                 // contact activity held (contact_activity.hpp)
   dealii::Vector<double> contact_force_;         // nodal contact forces of the last assembly
-  dealii::Vector<double> frozen_contact_force_;  // contact forces at the end of loading
 
   std::vector<ContactFace> rigid_faces_, slave_faces_, master_faces_;
   std::vector<std::vector<unsigned>> coupled_masters_;            // per slave face: master faces in the pattern

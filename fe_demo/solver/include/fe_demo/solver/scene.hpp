@@ -83,7 +83,8 @@ struct Scene {
 
   std::vector<StageScene> stages;
   bool release = false;             // springback of the strip after the last stage
-  unsigned release_steps = 4;
+  unsigned release_steps = 16;
+  double release_decades = 8.0;      // the penalties fall geometrically over these, then to zero
 
   unsigned max_newton_iterations = 30;
   double residual_tolerance = 1e-6;  // relative to the internal force norm
@@ -92,7 +93,6 @@ struct Scene {
   double stall_tolerance = 0.0;     // relative residual accepted after stall_iterations (0: never)
   unsigned stall_iterations = 10;
   unsigned hold_contact_set_after = 0;  // Newton iterations before the contact set is held (0: never)
-  unsigned hold_contact_set_from_cutback = 0;  // cut-back level from which retries hold it (0: never)
   double contact_set_tolerance = 1e-4;  // gap violation that flips a held point, per element size
   unsigned output_every = 0;         // VTU every n converged steps (0: stage ends only)
 };
