@@ -115,8 +115,12 @@ def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
     config["surfaces_per_point"] = 2
     config["surface"]["grid_points"] = 128
     cfg = os.path.join(folder, "sweep.json")
-    write_atomically(cfg, json.dumps(config, indent=2) + "\n")
+    text = json.dumps(config, indent=2) + "\n"
     results = os.path.join(folder, "sweep_results.csv")
+    # Finished sweep points are kept only for the same sweep: a new pressure box starts afresh.
+    if os.path.exists(results) and (not os.path.exists(cfg) or open(cfg).read() != text):
+        os.remove(results)
+    write_atomically(cfg, text)
     log(f"scene law: sweep over p = {p_min:.3g}..{p_max:.3g} Pa")
     subprocess.check_call([args.friction_law, "sweep", "--config", cfg, "--results", results, "--quiet"],
                           stdout=subprocess.DEVNULL)

@@ -103,6 +103,24 @@ TEST_F(SweepFiles, ResumedSweepEqualsUninterruptedOne) {
   EXPECT_EQ(run_sweep(c, parts).ran, 0u);  // nothing left
 }
 
+// Resuming with another configuration must not mix the old rows into the new sweep.
+TEST_F(SweepFiles, ResumingWithAnotherConfigurationIsRefused) {
+  auto c = small_config();
+  SweepOptions o;
+  o.results_path = file("r.csv");
+  o.stop_after = 3;
+  run_sweep(c, o);
+  o.stop_after = 0;
+  c.pressure.min *= 2.0;  // moves the first point, which the finished rows include
+  try {
+    run_sweep(c, o);
+    FAIL() << "resumed a results file made by another configuration";
+  } catch (const friction_law::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another sweep configuration"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_sweep_results(o.results_path).size(), 3u);  // the file is left as it was
+}
+
 TEST_F(SweepFiles, TornLastLineIsDroppedAndRecomputed) {
   const auto c = small_config();
   SweepOptions o;

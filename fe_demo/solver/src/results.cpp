@@ -132,8 +132,11 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   unsigned out_of_range = 0;
   const std::size_t first = slave_points_.empty() ? 0 : rigid_points_.size();
   for (std::size_t i = first; i < point_was_out_of_range_.size(); ++i) out_of_range += point_was_out_of_range_[i] ? 1 : 0;
+  // Penetration while the tools load the strip: during the release the softened contacts are
+  // meant to let the strip sink into the frozen tools.
   double max_pen = 0.0;
-  for (const auto& s : history_) max_pen = std::max(max_pen, s.max_penetration_ratio);
+  for (const auto& s : history_)
+    if (!s.load.releasing) max_pen = std::max(max_pen, s.max_penetration_ratio);
   nlohmann::json j;
   j["name"] = scene_.name;
   j["completed"] = completed;

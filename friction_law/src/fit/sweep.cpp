@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -131,19 +132,50 @@ std::string rank_results_path(const std::string& path, int rank, int ranks) {
   return ranks > 1 ? path + ".rank" + std::to_string(rank) : path;
 }
 
+namespace {
+
+bool same_value(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b)); }
+
+// A results file resumed by a different configuration would mix stale rows into the fit: a
+// finished row must have its task's inputs, or the sweep stops and says which file to replace.
+void require_same_inputs(const SweepRow& row, const SweepTask& t, const std::string& path) {
+  const auto check = [&](const char* name, double found, double expected) {
+    if (!same_value(found, expected))
+      throw InputError("results file '" + path + "', task " + std::to_string(t.index) + ": " + name, found,
+                       "the configuration's " + format_number(expected) +
+                           " (the file was made by another sweep configuration; delete it or give a new --results)");
+  };
+  check("p_n (Pa)", row.pressure, t.pressure);
+  check("R_a (m)", row.roughness, t.roughness);
+  check("E (Pa)", row.modulus, t.modulus);
+  if (row.seed != t.seed)
+    throw InputError("results file '" + path + "', task " + std::to_string(t.index) + ": seed",
+                     static_cast<double>(row.seed),
+                     "the configuration's seed " + std::to_string(t.seed) +
+                         " (the file was made by another sweep configuration; delete it or give a new --results)");
+}
+
+}  // namespace
+
 SweepSummary run_sweep(const SweepConfig& c, const SweepOptions& o) {
   model_named(c.model);  // unknown names fail before any work
   require_in_range("rank", o.rank, 0, o.ranks - 1);
   const std::string path = rank_results_path(o.results_path, o.rank, o.ranks);
   repair_sweep_results(path);
-  const auto done = finished_tasks(read_sweep_results(path));
+  std::map<std::size_t, SweepRow> done;
+  for (auto& row : read_sweep_results(path)) done[row.index] = row;
   std::vector<SweepTask> pending;
   SweepSummary summary{0, 0, 0, 0};
   for (const auto& t : sweep_tasks(c)) {
     if (t.index % static_cast<std::size_t>(o.ranks) != static_cast<std::size_t>(o.rank)) continue;
     ++summary.tasks;
-    if (done.count(t.index)) ++summary.already_done;
-    else pending.push_back(t);
+    const auto found = done.find(t.index);
+    if (found == done.end()) {
+      pending.push_back(t);
+      continue;
+    }
+    require_same_inputs(found->second, t, path);
+    ++summary.already_done;
   }
   std::size_t limit = o.stop_after ? std::min(o.stop_after, pending.size()) : pending.size();
   SweepResultsWriter writer(path);
