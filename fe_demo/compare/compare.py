@@ -19,6 +19,7 @@ import hashlib
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -57,6 +58,16 @@ def model_list(fitted_law):
     return models
 
 
+def remove_run_outputs(folder):
+    """A rerun that stops early writes fewer files than a finished one: without this, the profiles
+    of an older run would stay beside it and be plotted as its own (the scene law's folder also
+    keeps its sweep and law file, which stay)."""
+    for f in os.listdir(folder):
+        if f in ("run.json", "inputs.json", "history.csv") or f.startswith(("profile_", "contact_stage_")):
+            os.remove(os.path.join(folder, f))
+    shutil.rmtree(os.path.join(folder, "vtu"), ignore_errors=True)
+
+
 def run_model(args, name, law, with_delta, log):
     out = os.path.join(args.output, name)
     overrides = list(args.set) + [FRICTION + "law=" + law, FRICTION + "limiting displacement=" + ("true" if with_delta else "false")]
@@ -76,6 +87,7 @@ def run_model(args, name, law, with_delta, log):
             log(f"{name}: already done, kept")
             return done
     os.makedirs(out, exist_ok=True)
+    remove_run_outputs(out)
     cmd = [args.fe_demo, args.scene, "--output", out] + sum([["--set", o] for o in overrides], [])
     with open(os.path.join(out, "fe-demo.log"), "w") as err:
         code = subprocess.call(cmd, stdout=err, stderr=err)
