@@ -69,7 +69,7 @@ struct ContactFace {
 };
 
 // The load state of one step: tool position and drive-boundary displacement (absolute, from the
-// start of the run) and, while releasing, the fraction of the frozen contact forces still applied.
+// start of the run) and, while releasing, the release progress that sets the contact penalties.
 struct LoadState {
   Eigen::Vector2d tool_displacement = Eigen::Vector2d::Zero();
   Eigen::Vector2d boundary_displacement = Eigen::Vector2d::Zero();
