@@ -41,19 +41,24 @@ double max_residual(const dealii::SparseMatrix<double>& A, const dealii::Vector<
   return r.linfty_norm();
 }
 
+// Solves A x = b with the solver's last factorisation and returns max |A x - b|.
+double residual_of_solve(const DirectSolver& solver, const dealii::SparseMatrix<double>& A, const dealii::Vector<double>& b) {
+  dealii::Vector<double> x = b;
+  solver.solve(x);
+  return max_residual(A, x, b);
+}
+
 TEST(FeDirectSolver, SolvesAnUnsymmetricSystem) {
   const unsigned n = 50;
   dealii::SparsityPattern sp;
   make_pattern(sp, n, true);
   dealii::SparseMatrix<double> A(sp);
   fill(A, n, true);
-  dealii::Vector<double> b(n), x(n);
+  dealii::Vector<double> b(n);
   for (unsigned i = 0; i < n; ++i) b(i) = 1.0 + 0.1 * i;
-  x = b;
   DirectSolver solver;
   solver.factorize(A);
-  solver.solve(x);
-  EXPECT_LT(max_residual(A, x, b), 1e-12);
+  EXPECT_LT(residual_of_solve(solver, A, b), 1e-12);
 }
 
 TEST(FeDirectSolver, KeepsTheAnalysisUntilThePatternChanges) {
@@ -67,11 +72,9 @@ TEST(FeDirectSolver, KeepsTheAnalysisUntilThePatternChanges) {
   A *= 3.0;  // new values, same pattern
   solver.factorize(A);
   EXPECT_EQ(solver.symbolic_analyses(), 1u);
-  dealii::Vector<double> b(n), x(n);
+  dealii::Vector<double> b(n);
   b = 1.0;
-  x = b;
-  solver.solve(x);
-  EXPECT_LT(max_residual(A, x, b), 1e-12);
+  EXPECT_LT(residual_of_solve(solver, A, b), 1e-12);
 
   dealii::SparsityPattern wider;  // the pattern grows, as when a new contact pairing appears
   make_pattern(wider, n, true);
@@ -79,9 +82,7 @@ TEST(FeDirectSolver, KeepsTheAnalysisUntilThePatternChanges) {
   fill(B, n, true);
   solver.factorize(B);
   EXPECT_EQ(solver.symbolic_analyses(), 2u);
-  x = b;
-  solver.solve(x);
-  EXPECT_LT(max_residual(B, x, b), 1e-12);
+  EXPECT_LT(residual_of_solve(solver, B, b), 1e-12);
 }
 
 TEST(FeDirectSolver, ASingularMatrixThrows) {

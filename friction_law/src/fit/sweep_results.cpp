@@ -107,10 +107,4 @@ void repair_sweep_results(const std::string& path) {
   std::filesystem::rename(tmp, path);
 }
 
-std::set<std::size_t> finished_tasks(const std::vector<SweepRow>& rows) {
-  std::set<std::size_t> done;
-  for (const auto& r : rows) done.insert(r.index);
-  return done;
-}
-
 } // namespace friction_law::fit

@@ -4,7 +4,6 @@
 // a torn last line (the process died while writing it): that task simply runs again.
 #include <cstddef>
 #include <cstdint>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -48,6 +47,5 @@ private:
 // Rewrites the file with only its complete rows (temp file + rename), dropping a torn last line.
 void repair_sweep_results(const std::string& path);
 
-std::set<std::size_t> finished_tasks(const std::vector<SweepRow>& rows);
 
 } // namespace friction_law::fit
