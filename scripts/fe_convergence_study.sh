@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Mesh and step-size convergence of the formed radius on the default scene, Coulomb 0.3 on the
 # strip-pad pair (docs/fe-demo.md, "Convergence"): the scene's own mesh and two finer ones made
-# from meshes/strip_bending.geo with gmsh, the two coarser at half the step size as well.
+# from meshes/strip_bending.geo with gmsh, the two coarser at half the step size as well. On
+# each mesh the thesis law (without delta_l) runs too, so that the table shows whether the
+# difference between the two models is converged, not only each radius.
 # Finished runs are kept when their command, scene and program are unchanged, so an interrupted
 # study resumes. The contact penalty of both pairs is scaled with the strip's element length
 # (5e12 Pa/m at the default 1 mm), so that the penetration stays the same fraction of the
@@ -24,11 +26,13 @@ for level in "${levels[@]}"; do
     mv "$mesh.tmp.msh" "$mesh"
   fi
 done
-run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
+thesis_law=(--set "Deformable contact/Friction/law=$PWD/friction_law/laws/deladi2006_Fs_pn_Ra.json"
+            --set "Deformable contact/Friction/limiting displacement=false")
+run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP [LAW OVERRIDES...]
   local dir="$out/$1" penalty
   penalty=$(python3 -c "print(f'{5e12 * $4 / 50:.4g}')")
   local cmd=(build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
-             --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty")
+             --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty" "${@:5}")
   # A finished run is kept only if it was made by the same command from the same scene and program.
   local stamp
   stamp="$(printf '%s\n' "${cmd[@]}"; sha256sum "$scene" build/bin/fe-demo | cut -d' ' -f1)"
@@ -41,17 +45,20 @@ run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP
 # The scene's own step count (0.25 mm per nominal step) and half its step size; the longest run
 # (fine) first.
 steps=$(sed -n 's/^ *set steps *= *\([0-9]*\).*/\1/p' "$scene" | head -1)
-runs=("fine $out/meshes/fine.msh $steps 200" "medium_half_step $out/meshes/medium.msh $((2 * steps)) 100"
-      "medium $out/meshes/medium.msh $steps 100" "default_half_step $out/meshes/default.msh $((2 * steps)) 50"
-      "default $out/meshes/default.msh $steps 50")
+runs=("fine $out/meshes/fine.msh $steps 200" "thesis_fine $out/meshes/fine.msh $steps 200 thesis"
+      "medium_half_step $out/meshes/medium.msh $((2 * steps)) 100" "medium $out/meshes/medium.msh $steps 100"
+      "thesis_medium $out/meshes/medium.msh $steps 100 thesis"
+      "default_half_step $out/meshes/default.msh $((2 * steps)) 50" "default $out/meshes/default.msh $steps 50"
+      "thesis_default $out/meshes/default.msh $steps 50 thesis")
 for r in "${runs[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs)); do wait -n; done
-  # shellcheck disable=SC2086
-  run $r &
+  read -r name mesh n elements law <<<"$r"
+  if [[ "$law" == thesis ]]; then run "$name" "$mesh" "$n" "$elements" "${thesis_law[@]}" &
+  else run "$name" "$mesh" "$n" "$elements" & fi
 done
 wait
 printf '%-18s %8s %12s %14s %12s %9s %8s\n' run dofs "R_f loaded" "R_f springback" penetration Newton "time"
-for r in default default_half_step medium medium_half_step fine; do
+for r in default default_half_step medium medium_half_step fine thesis_default thesis_medium thesis_fine; do
   python3 - "$out/$r/run.json" "$r" <<'PY'
 import json, sys
 try:
@@ -64,3 +71,16 @@ print(f"{sys.argv[2]:18s} {d['dofs']:8d} {f(d['R_f_loaded']):>12s} {f(d['R_f_spr
       + ("" if d["completed"] else "  (stopped)"))
 PY
 done
+# The model difference on each mesh at the scene's step size (thesis law minus Coulomb).
+python3 - "$out" <<'PY'
+import json, os, sys
+def springback(run):
+    try:
+        return json.load(open(os.path.join(sys.argv[1], run, "run.json")))["R_f_springback"]
+    except (OSError, KeyError):
+        return None
+print(f"{'mesh':18s} {'thesis - Coulomb':>16s}")
+for mesh in ("default", "medium", "fine"):
+    c, t = springback(mesh), springback("thesis_" + mesh)
+    print(f"{mesh:18s} {'-' if c is None or t is None else f'{(t - c) * 1e3:+.3f}':>16s}")
+PY
