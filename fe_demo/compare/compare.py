@@ -144,16 +144,17 @@ def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
 def plot_profiles(args, names):
     png = os.path.join(args.output, "profiles.png")
     lines = []
-    for n in names:
-        for kind, style in (("loaded", "lines"), ("springback", "lines dt 2")):
+    # One colour per model: its loaded profile solid and titled, its springback profile dashed.
+    for colour, n in enumerate(names, start=1):
+        for kind, style in (("loaded", f"lines lc {colour} lw 1.5 title '{n}'"), ("springback", f"lines lc {colour} lw 1.5 dt 2 notitle")):
             f = os.path.join(args.output, n, f"profile_{kind}.csv")
             if os.path.exists(f):
-                lines.append(f"'{f}' skip 1 using ($1*1e3):($2*1e3) with {style} lw 1.5 title '{n} ({kind})'")
+                lines.append(f"'{f}' skip 1 using ($1*1e3):($2*1e3) with {style}")
     if not lines:
         return
-    script = (f"set terminal pngcairo noenhanced size 1000,700 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
+    script = (f"set terminal pngcairo noenhanced size 800,800 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
               "set datafile separator ','\nset size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\n"
-              "set key outside right\nset grid\nset title 'Strip mid-line: loaded (solid) and after springback (dashed)'\n"
+              "set key inside bottom right box opaque\nset grid\nset title 'Strip mid-line: loaded (solid) and after springback (dashed)'\n"
               "plot " + ", ".join(lines) + "\n")
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
     os.replace(png + ".tmp", png)
