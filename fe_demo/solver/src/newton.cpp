@@ -66,14 +66,6 @@ bool ContactProblem::within_tolerance(StepReport& rep) const {
   return rep.residual <= scene_.residual_tolerance * rep.reference;
 }
 
-// Newton that has stalled a little above the residual tolerance (a contact point at the edge
-// of the contact zone switching with a tiny force) may accept the step at the looser stall
-// tolerance once it has iterated `stall iterations` times; run.json counts such steps.
-bool ContactProblem::stalled_within_tolerance(const StepReport& rep) const {
-  return scene_.stall_tolerance > 0.0 && rep.iterations >= scene_.stall_iterations &&
-         rep.residual <= scene_.stall_tolerance * rep.reference;
-}
-
 void ContactProblem::hold_contact_set(bool hold) {
   contact_set_held_ = hold;
   if (!hold) return;
@@ -131,8 +123,13 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
         }
         assemble(solution_, load, true);
         rep.residual = residual_norm();  // the line search compares with the flipped set's residual
-      } else if (stalled_within_tolerance(rep)) {
+      } else if (stalled_within_tolerance(rep, scene_)) {  // run.json counts these steps
         rep.converged = rep.stalled = true;
+        return rep;
+      } else if (without_progress(rep, scene_)) {
+        rep.failure = "no progress in " + std::to_string(rep.iterations) + " Newton iterations (residual " +
+                      std::to_string(rep.residual) + ", " + std::to_string(rep.residual / rep.reference) +
+                      " of the force norm)";
         return rep;
       } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
                  rep.iterations >= scene_.hold_contact_set_after) {

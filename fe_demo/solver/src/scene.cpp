@@ -107,6 +107,9 @@ void declare_all(ParameterHandler& prm) {
                     "after 'stall iterations', accept a step whose residual is below this (relative, as the"
                     " residual tolerance) though above the residual tolerance (0: never)");
   prm.declare_entry("stall iterations", "10", Integer(1, 1000), "Newton iterations before the stall tolerance applies");
+  prm.declare_entry("give up after", "0", Integer(0, 1000),
+                    "cut the step when Newton has iterated this often and the residual is still above half the"
+                    " force norm, instead of using up 'max Newton iterations' (0: never)");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
@@ -232,6 +235,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.line_search = prm.get_bool("line search");
   s.stall_tolerance = prm.get_double("stall tolerance");
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
+  s.give_up_after = static_cast<unsigned>(prm.get_integer("give up after"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));

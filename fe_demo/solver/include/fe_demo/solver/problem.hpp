@@ -12,6 +12,7 @@
 #include "fe_demo/materials/j2_plasticity.hpp"
 #include "fe_demo/materials/neo_hookean.hpp"
 #include "fe_demo/solver/direct_solver.hpp"
+#include "fe_demo/solver/newton_criteria.hpp"
 #include "fe_demo/solver/scene.hpp"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -77,15 +78,6 @@ struct LoadState {
   double release_fraction = 1.0;  // release progress s, 1 -> 0; the penalties follow penalty_scale()
 };
 
-struct StepReport {
-  bool converged = false;
-  bool stalled = false;     // accepted at the stall tolerance, not the residual tolerance
-  unsigned iterations = 0;
-  double residual = 0.0;
-  double reference = 0.0;   // the force norm the residual is compared with
-  std::string failure;  // why Newton gave up
-};
-
 // What one converged step reports (a row of history.csv).
 struct StepSummary {
   unsigned step = 0;
@@ -146,7 +138,6 @@ class ContactProblem {
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
   bool within_tolerance(StepReport& rep) const;
-  bool stalled_within_tolerance(const StepReport& rep) const;
   void hold_contact_set(bool hold);
   unsigned flip_violating_points();
   contact::Activity activity_of(const ContactPoint& p) const;
