@@ -3,7 +3,9 @@
 # strip-pad pair (docs/fe-demo.md, "Convergence"): the scene's own mesh and two finer ones made
 # from meshes/strip_bending.geo with gmsh, the two coarser at half the step size as well. On
 # each mesh the thesis law (without delta_l) runs too, so that the table shows whether the
-# difference between the two models is converged, not only each radius.
+# difference between the two models is converged, not only each radius. Three more runs refine
+# one thing of the default mesh each (strip thickness, strip length, pad), to show which of them
+# moves R_f.
 # Finished runs are kept when their command, scene and program are unchanged, so an interrupted
 # study resumes. The contact penalty of both pairs is scaled with the strip's element length
 # (5e12 Pa/m at the default 1 mm), so that the penetration stays the same fraction of the
@@ -16,7 +18,8 @@ jobs=${2:-2}
 mkdir -p "$out/meshes"
 scene=fe_demo/scenes/strip_bending.prm
 # name: strip elements through the thickness and along the half length, pad elements across and down
-levels=("default 4 50 30 15" "medium 4 100 60 30" "fine 6 200 90 45")
+levels=("default 4 50 30 15" "medium 4 100 60 30" "fine 6 200 90 45"
+        "strip_thickness 8 50 30 15" "strip_length 4 100 30 15" "pad 4 50 60 30")
 for level in "${levels[@]}"; do
   read -r name nt nl px py <<<"$level"
   mesh="$out/meshes/$name.msh"
@@ -49,7 +52,9 @@ runs=("fine $out/meshes/fine.msh $steps 200" "thesis_fine $out/meshes/fine.msh $
       "medium_half_step $out/meshes/medium.msh $((2 * steps)) 100" "medium $out/meshes/medium.msh $steps 100"
       "thesis_medium $out/meshes/medium.msh $steps 100 thesis"
       "default_half_step $out/meshes/default.msh $((2 * steps)) 50" "default $out/meshes/default.msh $steps 50"
-      "thesis_default $out/meshes/default.msh $steps 50 thesis")
+      "thesis_default $out/meshes/default.msh $steps 50 thesis"
+      "pad $out/meshes/pad.msh $steps 50" "strip_length $out/meshes/strip_length.msh $steps 100"
+      "strip_thickness $out/meshes/strip_thickness.msh $steps 50")
 for r in "${runs[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs)); do wait -n; done
   read -r name mesh n elements law <<<"$r"
@@ -58,7 +63,8 @@ for r in "${runs[@]}"; do
 done
 wait
 printf '%-18s %8s %12s %14s %12s %9s %8s\n' run dofs "R_f loaded" "R_f springback" penetration Newton "time"
-for r in default default_half_step medium medium_half_step fine thesis_default thesis_medium thesis_fine; do
+for r in default default_half_step medium medium_half_step fine thesis_default thesis_medium thesis_fine \
+         strip_thickness strip_length pad; do
   python3 - "$out/$r/run.json" "$r" <<'PY'
 import json, sys
 try:
