@@ -90,3 +90,5 @@ for mesh in ("default", "medium", "fine"):
     c, t = springback(mesh), springback("thesis_" + mesh)
     print(f"{mesh:18s} {'-' if c is None or t is None else f'{(t - c) * 1e3:+.3f}':>16s}")
 PY
+# The figure: R_f after springback against the dofs (docs/figures/fe_convergence.png is a copy).
+python3 scripts/fe_convergence_plot.py "$out"
