@@ -59,6 +59,20 @@ TEST(FeSolver, UnrecoverableNewtonFailureStopsWithTheLastConvergedState) {
   std::filesystem::remove_all(out);
 }
 
+// The last-resort attempt (contact set held) cannot save a step that one Newton iteration
+// cannot solve either: the run still stops, and run.json says no step was saved that way.
+TEST(FeSolver, LastResortAttemptDoesNotHideAnUnrecoverableFailure) {
+  const std::string out = scratch("last_resort");
+  const int code = run_fe_demo(source + "/fe_demo/scenes/patch_test.prm --output " + out +
+                               " --set 'Solver/max Newton iterations=1' --set 'Solver/max cutbacks=1'"
+                               " --set 'Solver/last resort hold contact set after=1'");
+  EXPECT_EQ(code, 3);
+  const std::string text = read_text(out + "/run.json");
+  EXPECT_NE(text.find("\"completed\": false"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"steps_converged_as_last_resort\": 0"), std::string::npos) << text;
+  std::filesystem::remove_all(out);
+}
+
 TEST(FeSolver, WrongSceneKeyExitsWithTwoAndNamesIt) {
   const std::string cmd = std::string(FE_DEMO_EXE) + " " + source +
                           "/fe_demo/scenes/patch_test.prm --set 'Tool/shapee=plane' 2>&1";

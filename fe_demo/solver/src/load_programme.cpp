@@ -54,7 +54,16 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
-    const StepReport rep = solve_step(target);
+    StepReport rep = solve_step(target, scene_.hold_contact_set_after);
+    if (!rep.converged && level == scene_.max_cutbacks && scene_.last_resort_hold_after > 0) {
+      // Before the run stops: once more with the contact set held, which ends a contact point's
+      // flipping between open and closed. A held-closed point may pull with up to the penalty
+      // times the flip tolerance, so such steps are counted in run.json.
+      std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(), rep.failure.c_str());
+      solution_ = committed_solution_;
+      rep = solve_step(target, scene_.last_resort_hold_after);
+      if (rep.converged) ++last_resort_steps_;
+    }
     if (!rep.converged) {
       solution_ = committed_solution_;
       if (++level > scene_.max_cutbacks) {

@@ -92,7 +92,7 @@ contact::Activity ContactProblem::activity_of(const ContactPoint& p) const {
   return p.held_closed ? contact::Activity::held_closed : contact::Activity::held_open;
 }
 
-StepReport ContactProblem::solve_step(const LoadState& load) {
+StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after) {
   StepReport rep;
   hold_contact_set(false);
   // Predictor: the last converged increment, scaled to this step, when the step continues in
@@ -131,8 +131,7 @@ StepReport ContactProblem::solve_step(const LoadState& load) {
                       std::to_string(rep.residual) + ", " + std::to_string(rep.residual / rep.reference) +
                       " of the force norm)";
         return rep;
-      } else if (!contact_set_held_ && scene_.hold_contact_set_after > 0 &&
-                 rep.iterations >= scene_.hold_contact_set_after) {
+      } else if (!contact_set_held_ && hold_after > 0 && rep.iterations >= hold_after) {
         hold_contact_set(true);
       }
       if (rep.iterations == scene_.max_newton_iterations) break;

@@ -149,6 +149,7 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["out_of_range"] = out_of_range;
   j["newton_iterations"] = total_iterations_;
   j["steps_accepted_at_stall_tolerance"] = stalled_steps_;
+  j["steps_converged_as_last_resort"] = last_resort_steps_;
   j["worst_accepted_relative_residual"] = worst_accepted_residual_;
   j["wall_time"] = wall_time;
   j["steps"] = step_count_;

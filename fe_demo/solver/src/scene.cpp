@@ -114,6 +114,9 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
                     " then checked (0: never)");
+  prm.declare_entry("last resort hold contact set after", "0", Integer(0, 1000),
+                    "a step that still fails at the last cut-back is tried once more with the contact set held after"
+                    " this many iterations, before the run stops; run.json counts such steps (0: never)");
   prm.declare_entry("contact set tolerance", "1e-4", Double(0.0, 1.0),
                     "a held contact point is flipped when its gap violates the held state by more than this"
                     " fraction of its element size (tension when closed, penetration when open)");
@@ -237,6 +240,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.give_up_after = static_cast<unsigned>(prm.get_integer("give up after"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
+  s.last_resort_hold_after = static_cast<unsigned>(prm.get_integer("last resort hold contact set after"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");
   s.output_every = static_cast<unsigned>(prm.get_integer("output every"));
   prm.leave_subsection();

@@ -134,7 +134,8 @@ class ContactProblem {
   double residual_norm() const;
   void add_local(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
                  const std::vector<dealii::types::global_dof_index>& dofs, bool with_matrix);
-  StepReport solve_step(const LoadState& load);
+  // hold_after: Newton iterations before the contact set is held (0: never).
+  StepReport solve_step(const LoadState& load, unsigned hold_after);
   void apply_prescribed(dealii::Vector<double>& u, const LoadState& load) const;
   void commit_step();
   bool within_tolerance(StepReport& rep) const;
@@ -194,6 +195,7 @@ class ContactProblem {
   std::vector<StepSummary> history_;
   unsigned total_iterations_ = 0;
   unsigned stalled_steps_ = 0;          // steps accepted at the stall tolerance
+  unsigned last_resort_steps_ = 0;      // steps that converged only in the last-resort attempt
   double worst_accepted_residual_ = 0;  // largest |R| / reference of a converged step
   unsigned step_count_ = 0;
   unsigned out_of_range_points_ = 0;
