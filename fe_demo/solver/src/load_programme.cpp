@@ -36,6 +36,19 @@ void ContactProblem::report_progress(unsigned stage, double fraction, unsigned i
                stage, 100.0 * fraction, step_count_, iterations, elapsed, eta);
 }
 
+// One attempt at a step; at the last cut-back a failed attempt is tried once more with the contact
+// set held, which ends a contact point's flipping between open and closed. A held-closed point
+// may pull with up to the penalty times the flip tolerance, so run.json counts such steps.
+StepReport ContactProblem::solve_step_or_last_resort(const LoadState& target, bool last_cutback) {
+  const StepReport rep = solve_step(target, scene_.hold_contact_set_after);
+  if (rep.converged || !last_cutback || scene_.last_resort_hold_after == 0) return rep;
+  std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(), rep.failure.c_str());
+  solution_ = committed_solution_;
+  const StepReport again = solve_step(target, scene_.last_resort_hold_after);
+  if (again.converged) ++last_resort_steps_;
+  return again;
+}
+
 // Steps from `from` to `to` in `steps` equal parts; a step that fails is halved (up to
 // max_cutbacks times) and the step size grows back after two successes.
 bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsigned stage) {
@@ -54,16 +67,7 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
-    StepReport rep = solve_step(target, scene_.hold_contact_set_after);
-    if (!rep.converged && level == scene_.max_cutbacks && scene_.last_resort_hold_after > 0) {
-      // Before the run stops: once more with the contact set held, which ends a contact point's
-      // flipping between open and closed. A held-closed point may pull with up to the penalty
-      // times the flip tolerance, so such steps are counted in run.json.
-      std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(), rep.failure.c_str());
-      solution_ = committed_solution_;
-      rep = solve_step(target, scene_.last_resort_hold_after);
-      if (rep.converged) ++last_resort_steps_;
-    }
+    const StepReport rep = solve_step_or_last_resort(target, level == scene_.max_cutbacks);
     if (!rep.converged) {
       solution_ = committed_solution_;
       if (++level > scene_.max_cutbacks) {
