@@ -5,7 +5,8 @@
 # each mesh the thesis law (without delta_l) runs too, so that the table shows whether the
 # difference between the two models is converged, not only each radius. Three more runs refine
 # one thing of the default mesh each (strip thickness, strip length, pad), to show which of them
-# moves R_f.
+# moves R_f, and four runs on the default mesh at half and twice the penalty (Coulomb and the
+# thesis law), to separate the penalty's share from the mesh's.
 # Finished runs are kept when their command, scene and program are unchanged, so an interrupted
 # study resumes. The contact penalty of both pairs is scaled with the strip's element length
 # (5e12 Pa/m at the default 1 mm), so that the penetration stays the same fraction of the
@@ -31,9 +32,8 @@ for level in "${levels[@]}"; do
 done
 thesis_law=(--set "Deformable contact/Friction/law=$PWD/friction_law/laws/deladi2006_Fs_pn_Ra.json"
             --set "Deformable contact/Friction/limiting displacement=false")
-run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP [LAW OVERRIDES...]
-  local dir="$out/$1" penalty
-  penalty=$(python3 -c "print(f'{5e12 * $4 / 50:.4g}')")
+run() {  # run NAME MESH STEPS PENALTY [LAW OVERRIDES...]
+  local dir="$out/$1" penalty=$4
   local cmd=(build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
              --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty" "${@:5}")
   # A finished run is kept only if it was made by the same command from the same scene and program.
@@ -48,23 +48,27 @@ run() {  # run NAME MESH STEPS ELEMENTS_ALONG_THE_STRIP [LAW OVERRIDES...]
 # The scene's own step count (0.25 mm per nominal step) and half its step size; the longest run
 # (fine) first.
 steps=$(sed -n 's/^ *set steps *= *\([0-9]*\).*/\1/p' "$scene" | head -1)
-runs=("fine $out/meshes/fine.msh $steps 200" "thesis_fine $out/meshes/fine.msh $steps 200 thesis"
-      "medium_half_step $out/meshes/medium.msh $((2 * steps)) 100" "medium $out/meshes/medium.msh $steps 100"
-      "thesis_medium $out/meshes/medium.msh $steps 100 thesis"
-      "default_half_step $out/meshes/default.msh $((2 * steps)) 50" "default $out/meshes/default.msh $steps 50"
-      "thesis_default $out/meshes/default.msh $steps 50 thesis"
-      "pad $out/meshes/pad.msh $steps 50" "strip_length $out/meshes/strip_length.msh $steps 100"
-      "strip_thickness $out/meshes/strip_thickness.msh $steps 50")
+# The penalty [Pa/m] is 5e12 at the default strip element length (1 mm) and scales with it.
+runs=("fine $out/meshes/fine.msh $steps 2e13" "thesis_fine $out/meshes/fine.msh $steps 2e13 thesis"
+      "medium_half_step $out/meshes/medium.msh $((2 * steps)) 1e13" "medium $out/meshes/medium.msh $steps 1e13"
+      "thesis_medium $out/meshes/medium.msh $steps 1e13 thesis"
+      "default_half_step $out/meshes/default.msh $((2 * steps)) 5e12" "default $out/meshes/default.msh $steps 5e12"
+      "thesis_default $out/meshes/default.msh $steps 5e12 thesis"
+      "pad $out/meshes/pad.msh $steps 5e12" "strip_length $out/meshes/strip_length.msh $steps 1e13"
+      "strip_thickness $out/meshes/strip_thickness.msh $steps 5e12"
+      "penalty_half $out/meshes/default.msh $steps 2.5e12" "penalty_double $out/meshes/default.msh $steps 1e13"
+      "thesis_penalty_half $out/meshes/default.msh $steps 2.5e12 thesis"
+      "thesis_penalty_double $out/meshes/default.msh $steps 1e13 thesis")
 for r in "${runs[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs)); do wait -n; done
-  read -r name mesh n elements law <<<"$r"
-  if [[ "$law" == thesis ]]; then run "$name" "$mesh" "$n" "$elements" "${thesis_law[@]}" &
-  else run "$name" "$mesh" "$n" "$elements" & fi
+  read -r name mesh n penalty law <<<"$r"
+  if [[ "$law" == thesis ]]; then run "$name" "$mesh" "$n" "$penalty" "${thesis_law[@]}" &
+  else run "$name" "$mesh" "$n" "$penalty" & fi
 done
 wait
 printf '%-18s %8s %12s %14s %12s %9s %8s\n' run dofs "R_f loaded" "R_f springback" penetration Newton "time"
 for r in default default_half_step medium medium_half_step fine thesis_default thesis_medium thesis_fine \
-         strip_thickness strip_length pad; do
+         strip_thickness strip_length pad penalty_half penalty_double thesis_penalty_half thesis_penalty_double; do
   python3 - "$out/$r/run.json" "$r" <<'PY'
 import json, sys
 try:
@@ -86,7 +90,7 @@ def springback(run):
     except (OSError, KeyError):
         return None
 print(f"{'mesh':18s} {'thesis - Coulomb':>16s}")
-for mesh in ("default", "medium", "fine"):
+for mesh in ("default", "medium", "fine", "penalty_half", "penalty_double"):
     c, t = springback(mesh), springback("thesis_" + mesh)
     print(f"{mesh:18s} {'-' if c is None or t is None else f'{(t - c) * 1e3:+.3f}':>16s}")
 PY

@@ -52,7 +52,7 @@ Eigen::VectorXd force_vector(const fc::SegmentContactResult& r) {
 
 fc::SegmentContactInput make_input(const fc::NodeTriple& slave, double slave_xi, const fc::NodeTriple& master,
                                    const fc::NodeTriple& reference, double xi_guess = 0.5) {
-  return {slave, slave_xi, master, reference, offset, 3, xi_guess, weight, penalty};
+  return {slave, slave, slave_xi, master, reference, offset, 3, xi_guess, weight, penalty};  // slave unstretched
 }
 
 Vector2d slave_point(const fc::NodeTriple& y, double xi) {
@@ -166,6 +166,27 @@ TEST(FeContactSegment, EqualPenetrationGivesEqualPressures) {
       for (int b = 0; b < 3; ++b) master_total += Vector2d{r.force[6 + 2 * b], r.force[7 + 2 * b]};
       EXPECT_NEAR((master_total + weight * r.pressure * r.normal).norm(), 0.0, 1e-12 * weight * r.pressure);
     }
+  }
+}
+
+TEST(FeContactSegment, ForceActsOnTheCurrentLengthOfTheSlave) {
+  // The same penetration under a slave face stretched by 1.5 (a stretched rubber surface): the
+  // pressure stays eps d, the force grows with the length it acts on, and the tangent keeps
+  // the stretch's derivative.
+  const double d = 2e-5;
+  const fc::NodeTriple master{Vector2d{0, 0}, Vector2d{0.01, 0}, Vector2d{0.004, 0}};
+  const fc::NodeTriple reference{Vector2d{0.004, -d}, Vector2d{0.006, -d}, Vector2d{0.005, -d}};
+  const fc::NodeTriple stretched{Vector2d{0.0035, -d}, Vector2d{0.0065, -d}, Vector2d{0.005, -d}};
+  for (const double xi_s : {0.5 - 0.5 * std::sqrt(0.6), 0.5}) {
+    fc::SegmentContactInput in = make_input(stretched, xi_s, master, master);
+    in.slave_reference_nodes = reference;
+    const fc::SegmentContactResult r = fc::segment_contact_point(in, {}, {});
+    EXPECT_NEAR(r.pressure, penalty * d, 1e-9 * penalty * d);
+    EXPECT_NEAR(r.current_weight, 1.5 * weight, 1e-14 * weight);
+    double normal_force = 0.0;
+    for (int a = 0; a < 3; ++a) normal_force += r.force[2 * a + 1];
+    EXPECT_NEAR(normal_force, 1.5 * weight * penalty * d, 1e-9 * weight * penalty * d) << "xi_s " << xi_s;
+    expect_exact_tangent(in, {}, {}, 1e-9, "stretched slave");
   }
 }
 
@@ -299,6 +320,9 @@ TEST(FeContactSegment, BadInputIsRefused) {
   EXPECT_THROW(fc::segment_contact_point(in, {}, {}), friction_law::NumericalError);
   in = curved_case(1e-4);
   in.slave_nodes[2].y() = NAN;
+  EXPECT_THROW(fc::segment_contact_point(in, {}, {}), friction_law::InputError);
+  in = curved_case(1e-4);
+  in.slave_reference_nodes = {in.slave_nodes[0], in.slave_nodes[0], in.slave_nodes[0]};
   EXPECT_THROW(fc::segment_contact_point(in, {}, {}), friction_law::InputError);
 }
 

@@ -39,4 +39,32 @@ TEST(FeNewtonCriteria, GivesUpOnlyWhenTheResidualIsStillAboveHalfTheForceNorm) {
   EXPECT_FALSE(without_progress(report(29, 5e-3), scene));   // a slow contact cycle near the answer is not cut
 }
 
+TEST(FeNewtonCriteria, CyclingIsCutWhenNoNewLowestResidualComesInItsIterations) {
+  Scene scene;
+  StepReport rep;
+  rep.reference = 2.0e5;
+  // A cycle like the strip-bending runs': down to 1.1e3 N/m at iteration 4, then round it.
+  const double residuals[] = {3e5, 7e3, 3e3, 1.7e3, 1.1e3, 3.7e3, 1.3e3, 1.4e3, 4.1e3, 1.2e3, 1.9e3};
+  for (const double r : residuals) {
+    note_residual(rep, r);
+    EXPECT_FALSE(cycling(rep, scene)) << "off by default";
+    ++rep.iterations;
+  }
+  --rep.iterations;
+  EXPECT_DOUBLE_EQ(rep.best_residual, 1.1e3);
+  EXPECT_EQ(rep.best_iteration, 4u);
+  scene.give_up_without_new_best = 6;
+  EXPECT_TRUE(cycling(rep, scene));       // iteration 10, six after the best
+  scene.give_up_without_new_best = 7;
+  EXPECT_FALSE(cycling(rep, scene));
+  scene.give_up_without_new_best = 6;
+  scene.stall_tolerance = 1e-2;           // its best, 5.5e-3 of the norm, may still be accepted as stalled
+  EXPECT_FALSE(cycling(rep, scene));
+  scene.stall_tolerance = 5e-4;
+  EXPECT_TRUE(cycling(rep, scene));
+  note_residual(rep, 1.0e3);              // a new best ends the count
+  scene.give_up_without_new_best = 1;
+  EXPECT_FALSE(cycling(rep, scene));
+}
+
 }  // namespace

@@ -22,8 +22,13 @@ void require_finite(const char* parameter, const NodeTriple& nodes) {
     for (int i = 0; i < 2; ++i) require_finite(parameter, node[i]);
 }
 
+SegmentNodes<double> plain_nodes(const NodeTriple& nodes) {
+  return {to_vec2(nodes[0]), to_vec2(nodes[1]), to_vec2(nodes[2])};
+}
+
 void validate(const SegmentContactInput& in) {
   require_finite("slave node coordinate (m)", in.slave_nodes);
+  require_finite("slave reference node coordinate (m)", in.slave_reference_nodes);
   require_finite("master node coordinate (m)", in.master_nodes);
   require_finite("master reference node coordinate (m)", in.master_reference_nodes);
   require_finite("master reference offset (m)", in.master_reference_offset);
@@ -33,10 +38,7 @@ void validate(const SegmentContactInput& in) {
   friction_law::require_positive("penalty (Pa/m)", in.penalty);
   friction_law::require_positive("master reference chord length (m)",
                                  reference_chord_length(in.master_reference_nodes));
-}
-
-SegmentNodes<double> plain_nodes(const NodeTriple& nodes) {
-  return {to_vec2(nodes[0]), to_vec2(nodes[1]), to_vec2(nodes[2])};
+  friction_law::require_positive("slave reference chord length (m)", reference_chord_length(in.slave_reference_nodes));
 }
 
 // Node a's coordinates are the variables first_dof + 2a (x) and first_dof + 2a + 1 (y).
@@ -88,6 +90,13 @@ struct MasterFrame {
   D coordinate; // S(xi_m)
   D stretch;    // lambda = |x_m'|/|X_m'|
 };
+
+// lambda_s = |x_s'(xi_s)|/|X_s'(xi_s)|: the slave face's current length per reference length.
+D slave_stretch(const SegmentContactInput& in) {
+  const SegmentNodes<D> slave = dual_nodes(in.slave_nodes, 0);
+  return norm(segment_derivative(slave, in.slave_xi)) /
+         norm(segment_derivative(plain_nodes(in.slave_reference_nodes), in.slave_xi));
+}
 
 MasterFrame master_frame(const SegmentContactInput& in, const Vec2<D>& slave_point) {
   const SegmentNodes<D> master = dual_nodes(in.master_nodes, master_first_dof);
@@ -166,7 +175,8 @@ SegmentContactResult segment_contact_point(const SegmentContactInput& in, const 
   const D slip = committed.active ? m.stretch * (m.coordinate - committed.master_coordinate) : D::constant(0.0);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);
   const D tau = traction_dual(f, pressure, slip);
-  scatter(in.weight * (pressure * m.normal - tau * m.tangent), in.slave_xi, m.xi, r);
+  const D length = in.weight * slave_stretch(in);
+  scatter(length * (pressure * m.normal - tau * m.tangent), in.slave_xi, m.xi, r);
 
   r.pressure = pressure.value;
   r.traction = f.traction;
@@ -177,6 +187,7 @@ SegmentContactResult segment_contact_point(const SegmentContactInput& in, const 
   r.law_status = f.law_status;
   r.mu = f.mu;
   r.dissipation_increment = f.dissipation_increment;
+  r.current_weight = length.value;
   require_finite_result(r);
   return r;
 }

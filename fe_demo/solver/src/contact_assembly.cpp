@@ -88,6 +88,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto& friction = p.frictional && !load.releasing ? rigid_friction_.settings : frictionless;
     const auto res = std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
     record(p, res);
+    p.current_weight = p.weight;  // the rigid pair integrates over the strip's reference length
     p.position = in.x;
     p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
     if (!res.active) continue;
@@ -135,6 +136,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
     }
     const ContactFace& master = master_faces_[static_cast<unsigned>(hit.index)];
     const contact::SegmentContactInput in{{xs[0], xs[1], xs[2]},
+                                          {face.reference_nodes[0], face.reference_nodes[1], face.reference_nodes[2]},
                                           xi,
                                           segments[static_cast<unsigned>(hit.index)],
                                           {master.reference_nodes[0], master.reference_nodes[1], master.reference_nodes[2]},
@@ -146,6 +148,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           activity_of(p)};
     const auto res = contact::segment_contact_point(in, friction, p.committed);
     record(p, res);
+    p.current_weight = res.current_weight;
     if (!res.active) continue;
     for (unsigned i = 0; i < 6; ++i) {
       dofs[i] = face.dofs[i];

@@ -135,8 +135,8 @@ void ContactProblem::measure_loaded_state() {
   unsigned mu_count = 0;
   for (const auto& p : points) {
     if (!p.active) continue;
-    area += p.weight;
-    force += p.pressure * p.weight;
+    area += p.current_weight;
+    force += p.pressure * p.current_weight;
     if (p.mu > 0) {
       mu_sum += p.mu;
       ++mu_count;

@@ -49,7 +49,7 @@ void ContactProblem::apply_prescribed(dealii::Vector<double>& u, const LoadState
 // Stores the residual norm in the report and says whether it is within the tolerance, relative
 // to the larger of the internal and the contact force norms.
 bool ContactProblem::within_tolerance(StepReport& rep) const {
-  rep.residual = residual_norm();
+  note_residual(rep, residual_norm());
   const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
   rep.reference = std::max(reference, 1e-9);
   if (verbose_) {
@@ -122,7 +122,9 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
           return rep;
         }
         assemble(solution_, load, true);
-        rep.residual = residual_norm();  // the line search compares with the flipped set's residual
+        // The line search compares with the flipped set's residual, and its best starts afresh.
+        rep.residual = rep.best_residual = residual_norm();
+        rep.best_iteration = rep.iterations;
       } else if (stalled_within_tolerance(rep, scene_)) {  // run.json counts these steps
         rep.converged = rep.stalled = true;
         return rep;
@@ -130,6 +132,11 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         rep.failure = "no progress in " + std::to_string(rep.iterations) + " Newton iterations (residual " +
                       std::to_string(rep.residual) + ", " + std::to_string(rep.residual / rep.reference) +
                       " of the force norm)";
+        return rep;
+      } else if (cycling(rep, scene_)) {
+        rep.failure = "no new lowest residual in " + std::to_string(rep.iterations - rep.best_iteration) +
+                      " Newton iterations (residual " + std::to_string(rep.residual) + ", lowest " +
+                      std::to_string(rep.best_residual) + ")";
         return rep;
       } else if (!contact_set_held_ && hold_after > 0 && rep.iterations >= hold_after) {
         hold_contact_set(true);

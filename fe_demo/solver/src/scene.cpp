@@ -110,6 +110,9 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("give up after", "0", Integer(0, 1000),
                     "cut the step when Newton has iterated this often and the residual is still above half the"
                     " force norm, instead of using up 'max Newton iterations' (0: never)");
+  prm.declare_entry("give up when no new best for", "0", Integer(0, 1000),
+                    "cut the step when this many Newton iterations in a row have not lowered the residual below"
+                    " its lowest so far (Newton cycling between contact states; 0: never)");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
@@ -239,6 +242,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.stall_tolerance = prm.get_double("stall tolerance");
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.give_up_after = static_cast<unsigned>(prm.get_integer("give up after"));
+  s.give_up_without_new_best = static_cast<unsigned>(prm.get_integer("give up when no new best for"));
   s.hold_contact_set_after = static_cast<unsigned>(prm.get_integer("hold contact set after"));
   s.last_resort_hold_after = static_cast<unsigned>(prm.get_integer("last resort hold contact set after"));
   s.contact_set_tolerance = prm.get_double("contact set tolerance");

@@ -21,8 +21,11 @@
 //                measured in current length along the unit tangent t = x_m'/|x_m'|.
 //                On first contact (committed.active false) Delta gamma = 0: the trial state
 //                stores S(xi_m) as the point where the slave first touched.
-//   forces       F = w (p n - tau t); slave node a gets N_a(xi_s) F, master node b gets
-//                -N_b(xi_m) F (action-reaction: the forces sum to zero).
+//   forces       F = w lambda_s (p n - tau t), lambda_s = |x_s'|/|X_s'| the current stretch of the
+//                slave face at xi_s: p and tau act per current length, so the friction law sees
+//                the true contact pressure also where the slave surface stretches (a rubber
+//                pad); slave node a gets N_a(xi_s) F, master node b gets -N_b(xi_m) F
+//                (action-reaction: the forces sum to zero).
 // The integral is taken on the slave side only (one pass): integrate over the slave faces, not
 // over both sides, or the contact force is counted twice.
 // Degrees of freedom, in the order of `force` and `dforce_du`: slave nodes start, end, mid,
@@ -52,6 +55,7 @@ double reference_chord_length(const NodeTriple& reference_nodes);
 
 struct SegmentContactInput {
   NodeTriple slave_nodes;            // current [m]
+  NodeTriple slave_reference_nodes;  // reference [m] (for the slave face's stretch lambda_s)
   double slave_xi;                   // xi_s of the quadrature point, in [0, 1]
   NodeTriple master_nodes;           // current [m]; start and end ordered so that n = (-t_y, t_x)/|t|,
                                      // t = dx_m/dxi, points out of the master body
@@ -60,7 +64,7 @@ struct SegmentContactInput {
   int master_segment;                // the caller's index of the master segment (stored in trial)
   double master_xi_guess;            // start of the projection (find_master_segment's xi)
   double weight;                     // reference length * quadrature weight [m] (slave side), > 0;
-                                     // constant (not differentiated): a reference-configuration weight
+                                     // the force uses w lambda_s, its current length
   double penalty;                    // epsilon_N [Pa/m], > 0
   Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
@@ -80,12 +84,13 @@ struct SegmentContactResult {
   int law_status;
   double mu;                // mu_s(p), 0 when inactive or frictionless
   double dissipation_increment; // [J/m^2]
+  double current_weight;    // w lambda_s [m]: the length the point's p and tau act on
 };
 
 // Inactive (g > 0): zero forces and tangent, trial = committed with the spring released and
 // active = false (still recording where the point projects).
 // Throws friction_law::InputError for non-finite input, xi_s outside [0, 1], weight or penalty
-// <= 0, a degenerate reference chord, or a friction update refused by the C API;
+// <= 0, a degenerate master or slave reference chord, or a friction update refused by the C API;
 // friction_law::NumericalError when the projection fails (no closest point near the guess, a
 // degenerate master) or a result is not finite.
 SegmentContactResult segment_contact_point(const SegmentContactInput& in, const FrictionSettings& friction,

@@ -4,6 +4,7 @@
 // a step that makes no progress (so the cut-back comes after a few iterations instead of all).
 #include "fe_demo/solver/scene.hpp"
 
+#include <limits>
 #include <string>
 
 namespace fe_demo::solver {
@@ -14,8 +15,18 @@ struct StepReport {
   unsigned iterations = 0;
   double residual = 0.0;
   double reference = 0.0;   // the force norm the residual is compared with
+  double best_residual = std::numeric_limits<double>::infinity();  // lowest residual so far
+  unsigned best_iteration = 0;                                      // and where
   std::string failure;  // why Newton gave up
 };
+
+inline void note_residual(StepReport& rep, double residual) {
+  rep.residual = residual;
+  if (residual < rep.best_residual) {
+    rep.best_residual = residual;
+    rep.best_iteration = rep.iterations;
+  }
+}
 
 // A point at the edge of the contact zone switching with a tiny force can keep Newton a little
 // above the residual tolerance; after `stall iterations` the looser stall tolerance accepts it.
@@ -29,6 +40,14 @@ inline bool stalled_within_tolerance(const StepReport& rep, const Scene& scene) 
 // was below 0.3 of the norm by its eighth iteration): cut the step now.
 inline bool without_progress(const StepReport& rep, const Scene& scene) {
   return scene.give_up_after > 0 && rep.iterations >= scene.give_up_after && rep.residual > 0.5 * rep.reference;
+}
+
+// Newton cycling between contact states: no residual below the best so far for `give up when no
+// new best for` iterations (in the strip-bending runs such attempts cycled to the iteration limit).
+// An attempt that has been within the stall tolerance is left to that rule: it may be accepted.
+inline bool cycling(const StepReport& rep, const Scene& scene) {
+  return scene.give_up_without_new_best > 0 && rep.iterations >= rep.best_iteration + scene.give_up_without_new_best &&
+         rep.best_residual > scene.stall_tolerance * rep.reference;
 }
 
 }  // namespace fe_demo::solver

@@ -47,6 +47,7 @@ struct ContactPoint {
   unsigned face = 0;         // index into the pair's face list
   unsigned q = 0;            // Gauss point on that face
   double weight = 0.0;       // reference length * Gauss weight [m]
+  double current_weight = 0.0; // the current length it stands for [m] (strip-pad pair; the rigid pair: weight)
   double element_size = 0.0; // reference length of the face [m]
   bool frictional = true;
   contact::ContactPointState committed, trial;
@@ -146,6 +147,7 @@ class ContactProblem {
   // load_programme.cpp
   bool advance(LoadState from, LoadState to, unsigned steps, unsigned stage);
   StepReport solve_step_or_last_resort(const LoadState& target, bool last_cutback);
+
   void report_progress(unsigned stage, double fraction, unsigned iterations) const;
   bool release_strip();
   void summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations);

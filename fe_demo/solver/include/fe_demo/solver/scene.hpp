@@ -93,6 +93,7 @@ struct Scene {
   double stall_tolerance = 0.0;     // relative residual accepted after stall_iterations (0: never)
   unsigned stall_iterations = 10;
   unsigned give_up_after = 0;       // Newton iterations after which a step without progress is cut (0: never)
+  unsigned give_up_without_new_best = 0;  // iterations without a new lowest residual before a step is cut (0: never)
   unsigned hold_contact_set_after = 0;  // Newton iterations before the contact set is held (0: never)
   unsigned last_resort_hold_after = 0;  // a step failed at the last cut-back is tried once more, held after this (0: never)
   double contact_set_tolerance = 1e-4;  // gap violation that flips a held point, per element size
