@@ -147,7 +147,6 @@ class ContactProblem {
   // load_programme.cpp
   bool advance(LoadState from, LoadState to, unsigned steps, unsigned stage);
   StepReport solve_step_or_last_resort(const LoadState& target, bool last_cutback);
-
   void report_progress(unsigned stage, double fraction, unsigned iterations) const;
   bool release_strip();
   void summarise_step(unsigned stage, double time, const LoadState& load, unsigned iterations);
