@@ -122,9 +122,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
           return rep;
         }
         assemble(solution_, load, true);
-        // The line search compares with the flipped set's residual, and its best starts afresh.
-        rep.residual = rep.best_residual = residual_norm();
-        rep.best_iteration = rep.iterations;
+        restart_residual_history(rep, residual_norm());  // the line search compares with the flipped set's
       } else if (stalled_within_tolerance(rep, scene_)) {  // run.json counts these steps
         rep.converged = rep.stalled = true;
         return rep;

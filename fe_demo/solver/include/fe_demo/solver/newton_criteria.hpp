@@ -20,12 +20,19 @@ struct StepReport {
   std::string failure;  // why Newton gave up
 };
 
+// The residual of this iteration, and the lowest so far (what the cycling rule counts from).
 inline void note_residual(StepReport& rep, double residual) {
   rep.residual = residual;
   if (residual < rep.best_residual) {
     rep.best_residual = residual;
     rep.best_iteration = rep.iterations;
   }
+}
+
+// A changed problem (the held contact set flipped): its residual starts the count afresh.
+inline void restart_residual_history(StepReport& rep, double residual) {
+  rep.residual = rep.best_residual = residual;
+  rep.best_iteration = rep.iterations;
 }
 
 // A point at the edge of the contact zone switching with a tiny force can keep Newton a little
