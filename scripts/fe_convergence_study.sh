@@ -10,12 +10,15 @@
 # Finished runs are kept when their command, scene and program are unchanged, so an interrupted
 # study resumes. The contact penalty of both pairs is scaled with the strip's element length
 # (5e12 Pa/m at the default 1 mm), so that the penetration stays the same fraction of the
-# element size on every mesh. Prints a table (mm, s).
+# element size on every mesh, and its smoothing s with the inverse (2 um at 5e12 Pa/m), so that
+# the quadratic part always ends at the same pressure, epsilon s/2 = 5 MPa. Prints a table (mm, s).
 #   bash scripts/fe_convergence_study.sh [OUTPUT_DIR [JOBS]]   (default results/fe_convergence, 2)
+#   FE_DEMO=path/to/fe-demo picks another build of the program (default build/bin/fe-demo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-results/fe_convergence}
 jobs=${2:-2}
+fe_demo=${FE_DEMO:-build/bin/fe-demo}
 mkdir -p "$out/meshes"
 scene=fe_demo/scenes/strip_bending.prm
 # name: strip elements through the thickness and along the half length, pad elements across and down
@@ -34,11 +37,15 @@ thesis_law=(--set "Deformable contact/Friction/law=$PWD/friction_law/laws/deladi
             --set "Deformable contact/Friction/limiting displacement=false")
 run() {  # run NAME MESH STEPS PENALTY [LAW OVERRIDES...]
   local dir="$out/$1" penalty=$4
-  local cmd=(build/bin/fe-demo "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
-             --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty" "${@:5}")
+  local smoothing
+  smoothing=$(python3 -c "print(1e7 / $penalty)")
+  local cmd=("$fe_demo" "$scene" --output "$dir" --set "mesh=$2" --set "Loading/Stage 1/steps=$3"
+             --set "Rigid contact/penalty=$penalty" --set "Deformable contact/penalty=$penalty"
+             --set "Rigid contact/penalty smoothing=$smoothing" --set "Deformable contact/penalty smoothing=$smoothing"
+             "${@:5}")
   # A finished run is kept only if it was made by the same command from the same scene and program.
   local stamp
-  stamp="$(printf '%s\n' "${cmd[@]}"; sha256sum "$scene" build/bin/fe-demo | cut -d' ' -f1)"
+  stamp="$(printf '%s\n' "${cmd[@]}"; sha256sum "$scene" "$fe_demo" | cut -d' ' -f1)"
   if [[ -f "$dir/run.json" && -f "$dir.stamp" ]] && grep -q '"completed": true' "$dir/run.json" &&
      [[ "$(cat "$dir.stamp")" == "$stamp" ]]; then return 0; fi
   rm -f "$dir.stamp"

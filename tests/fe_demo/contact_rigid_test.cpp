@@ -21,7 +21,7 @@ constexpr double penalty = 1e9;  // [Pa/m]: p = 1e5 Pa at 0.1 mm penetration
 
 fc::RigidContactInput input_at(const Eigen::Vector2d& x, const Eigen::Vector2d& x_start,
                                const Eigen::Vector2d& rigid_increment = Eigen::Vector2d::Zero()) {
-  return {x, x_start, rigid_increment, weight, penalty};
+  return {x, x_start, rigid_increment, weight, {penalty, 0.0}};
 }
 
 template <class Surface>
@@ -217,15 +217,36 @@ TEST(FeContactRigid, TangentIsExactPowerLaw) {
   }
 }
 
+// A point 0.5 um into a plane with the penalty smoothed over 2 um (normal_penalty.hpp): the
+// quadratic pressure, and its tangent still exact with Coulomb sliding.
+TEST(FeContactRigid, SmoothedPenaltyGivesTheQuadraticPressureAndAnExactTangent) {
+  const fc::LawHandle law = fc::load_law(coulomb_file);
+  const double s = 2e-6, d = 0.5e-6;
+  const Eigen::Vector2d x{0.01, -d};
+  fc::RigidContactInput in = input_at(x, x - Eigen::Vector2d{1e-5, 0.0});
+  in.normal.smoothing = s;
+  fc::ContactPointState committed;
+  committed.active = true;
+  const fc::RigidContactResult r = fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, settings_for(law.get()), committed);
+  ASSERT_TRUE(r.active);
+  EXPECT_NEAR(r.pressure, penalty * d * d / (2 * s), 1e-9 * penalty * d);
+  EXPECT_NEAR(r.dforce_dx(1, 1), -weight * penalty * d / s, 1e-9 * weight * penalty);
+  EXPECT_EQ(branch_of(r), FRICTION_LAW_BRANCH_SLIP);
+  expect_exact_tangent(fc::PlaneSurface{0.0}, in, settings_for(law.get()), committed, 1e-10, "smoothed, sliding");
+}
+
 TEST(FeContactRigid, BadInputIsRefused) {
   const Eigen::Vector2d x{0.01, -1e-5};
   fc::RigidContactInput in = input_at(x, x);
-  in.penalty = 0.0;
+  in.normal.penalty = 0.0;
   EXPECT_THROW(fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, {}, {}), friction_law::InputError);
   in = input_at(x, x);
   in.x_start.x() = NAN;
   EXPECT_THROW(fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, {}, {}), friction_law::InputError);
   EXPECT_THROW(fc::rigid_contact_point(fc::PunchSurface{-1.0, 0.0}, input_at(x, x), {}, {}), friction_law::InputError);
+  in = input_at(x, x);
+  in.normal.smoothing = -1e-6;
+  EXPECT_THROW(fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, {}, {}), friction_law::InputError);
 }
 
 } // namespace

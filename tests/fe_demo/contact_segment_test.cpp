@@ -52,7 +52,7 @@ Eigen::VectorXd force_vector(const fc::SegmentContactResult& r) {
 
 fc::SegmentContactInput make_input(const fc::NodeTriple& slave, double slave_xi, const fc::NodeTriple& master,
                                    const fc::NodeTriple& reference, double xi_guess = 0.5) {
-  return {slave, slave, slave_xi, master, reference, offset, 3, xi_guess, weight, penalty};  // slave unstretched
+  return {slave, slave, slave_xi, master, reference, offset, 3, xi_guess, weight, {penalty, 0.0}};  // slave unstretched
 }
 
 Vector2d slave_point(const fc::NodeTriple& y, double xi) {
@@ -101,6 +101,24 @@ void expect_exact_tangent(const fc::SegmentContactInput& in, const fc::FrictionS
 
 int branch_of(const fc::SegmentContactResult& r) {
   return r.trial.slip.sliding ? FRICTION_LAW_BRANCH_SLIP : FRICTION_LAW_BRANCH_STICK;
+}
+
+// The curved case 0.4 um deep with the penalty smoothed over 2 um (normal_penalty.hpp): the
+// quadratic pressure, and the tangent exact in stick and in slip.
+TEST(FeContactSegment, SmoothedPenaltyGivesTheQuadraticPressureAndAnExactTangent) {
+  const double s = 2e-6, d = 0.4e-6;
+  fc::SegmentContactInput in = curved_case(d);
+  in.normal.smoothing = s;
+  const fc::LawHandle law = fc::load_law(coulomb_file);
+  const double S0 = current_coordinate(in);
+  const fc::SegmentContactResult stick = fc::segment_contact_point(in, settings_for(law.get(), 1e-4), in_contact_at(S0 - 1e-9));
+  ASSERT_TRUE(stick.active);
+  EXPECT_NEAR(stick.pressure, penalty * d * d / (2 * s), 1e-6 * penalty * d * d / (2 * s));
+  EXPECT_EQ(branch_of(stick), FRICTION_LAW_BRANCH_STICK);
+  expect_exact_tangent(in, settings_for(law.get(), 1e-4), in_contact_at(S0 - 1e-9), 1e-10, "smoothed, stick");
+  const fc::SegmentContactResult slip = fc::segment_contact_point(in, settings_for(law.get()), in_contact_at(S0 - 1e-5));
+  EXPECT_EQ(branch_of(slip), FRICTION_LAW_BRANCH_SLIP);
+  expect_exact_tangent(in, settings_for(law.get()), in_contact_at(S0 - 1e-5), 1e-10, "smoothed, slip");
 }
 
 TEST(FeContactSegment, StraightMasterGivesExactGapAndXi) {

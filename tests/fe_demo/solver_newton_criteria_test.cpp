@@ -1,12 +1,17 @@
 // The rules that end a Newton solve besides the residual tolerance (newton_criteria.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fe_demo/solver/newton_criteria.hpp"
+
+#include <deal.II/lac/vector.h>
 
 namespace {
 
 using fe_demo::solver::Scene;
 using fe_demo::solver::StepReport;
+using fe_demo::solver::reversal_damping;
 
 StepReport report(unsigned iterations, double relative_residual) {
   StepReport rep;
@@ -65,6 +70,26 @@ TEST(FeNewtonCriteria, CyclingIsCutWhenNoNewLowestResidualComesInItsIterations) 
   note_residual(rep, 1.0e3);              // a new best ends the count
   scene.give_up_without_new_best = 1;
   EXPECT_FALSE(cycling(rep, scene));
+}
+
+dealii::Vector<double> correction(double x, double y) {
+  dealii::Vector<double> v(2);
+  v(0) = x;
+  v(1) = y;
+  return v;
+}
+
+TEST(FeNewtonCriteria, AReversedCorrectionStartsFromHalfThePreviousStart) {
+  const auto forth = correction(4e-5, 1e-6), back = correction(-4e-5, 0.0), aside = correction(1e-6, 4e-5);
+  EXPECT_EQ(reversal_damping(back, forth, 1.0, true), 0.5);
+  EXPECT_EQ(reversal_damping(forth, back, 0.5, true), 0.25);   // the 2-cycle goes on: halve again
+  EXPECT_EQ(reversal_damping(aside, forth, 0.25, true), 1.0);  // a new direction: the full step
+  EXPECT_EQ(reversal_damping(forth, forth, 0.5, true), 1.0);
+  EXPECT_EQ(reversal_damping(back, correction(0.0, 0.0), 1.0, true), 1.0);  // no previous correction
+  EXPECT_EQ(reversal_damping(back, forth, 1.0, false), 1.0);   // off
+  // Near the bound: a cosine of -0.486 is not a reversal, -0.507 is.
+  EXPECT_EQ(reversal_damping(correction(-1.0, 1.8), correction(1.0, 0.0), 1.0, true), 1.0);
+  EXPECT_EQ(reversal_damping(correction(-1.0, 1.7), correction(1.0, 0.0), 1.0, true), 0.5);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ void validate_input(const RigidContactInput& in) {
   require_finite("contact point x_start (m)", in.x_start);
   require_finite("rigid surface increment (m)", in.rigid_increment);
   friction_law::require_positive("contact weight (m)", in.weight);
-  friction_law::require_positive("penalty (Pa/m)", in.penalty);
+  friction_law::require_positive("penalty (Pa/m)", in.normal.penalty);
+  friction_law::require_non_negative("penalty smoothing (m)", in.normal.smoothing);
 }
 
 void require_finite_result(const RigidContactResult& r) {
@@ -61,7 +62,7 @@ RigidContactResult contact_point(const Surface& surface, const RigidContactInput
     return r;
   }
 
-  const D pressure = -in.penalty * sp.gap;  // < 0 only when held closed at g > 0
+  const D pressure = normal_pressure(sp.gap, in.normal);  // < 0 only when held closed
   const Vec2<double> relative_motion = to_vec2(in.x_start + in.rigid_increment);
   const D slip = dot(sp.tangent, x - relative_motion);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);

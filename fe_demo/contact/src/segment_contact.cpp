@@ -35,7 +35,8 @@ void validate(const SegmentContactInput& in) {
   require_finite("master xi guess", in.master_xi_guess);
   friction_law::require_in_range("slave xi", in.slave_xi, 0.0, 1.0);
   friction_law::require_positive("contact weight (m)", in.weight);
-  friction_law::require_positive("penalty (Pa/m)", in.penalty);
+  friction_law::require_positive("penalty (Pa/m)", in.normal.penalty);
+  friction_law::require_non_negative("penalty smoothing (m)", in.normal.smoothing);
   friction_law::require_positive("master reference chord length (m)",
                                  reference_chord_length(in.master_reference_nodes));
   friction_law::require_positive("slave reference chord length (m)", reference_chord_length(in.slave_reference_nodes));
@@ -171,7 +172,7 @@ SegmentContactResult segment_contact_point(const SegmentContactInput& in, const 
     return r;
   }
 
-  const D pressure = -in.penalty * m.gap;  // < 0 only when held closed at g > 0
+  const D pressure = normal_pressure(m.gap, in.normal);  // < 0 only when held closed
   const D slip = committed.active ? m.stretch * (m.coordinate - committed.master_coordinate) : D::constant(0.0);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);
   const D tau = traction_dual(f, pressure, slip);

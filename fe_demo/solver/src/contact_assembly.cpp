@@ -80,7 +80,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto x0 = current_nodes(face, committed_solution_);
     const auto N = face_shape(face_quadrature_.point(p.q)[0]);
     contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
-                                  penalty, activity_of(p)};
+                                  {penalty, scene_.rigid_contact.smoothing}, activity_of(p)};
     for (unsigned a = 0; a < 3; ++a) {
       in.x += N[a] * x[a];
       in.x_start += N[a] * x0[a];
@@ -144,7 +144,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           hit.index,
                                           hit.xi,
                                           p.weight,
-                                          penalty,
+                                          {penalty, scene_.deformable_contact.smoothing},
                                           activity_of(p)};
     const auto res = contact::segment_contact_point(in, friction, p.committed);
     record(p, res);

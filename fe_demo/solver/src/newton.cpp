@@ -100,7 +100,8 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
   solution_ = committed_solution_;
   solution_.add(predictor_scale_, last_increment_);
   apply_prescribed(solution_, load);
-  dealii::Vector<double> du(solution_.size()), trial(solution_.size());
+  dealii::Vector<double> du(solution_.size()), trial(solution_.size()), previous_du(solution_.size());
+  double damping = 1.0;
   try {
     try {
       assemble(solution_, load, true);
@@ -148,9 +149,12 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         std::fprintf(stderr, "  (solve %.3f s, %u analyses)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(), direct_solver_.symbolic_analyses());
       du *= -1.0;
       constraints_.distribute(du);
+      damping = reversal_damping(du, previous_du, damping, scene_.reversal_damping);
+      previous_du = du;
       // Full step first, with the tangent (usually accepted, then reused); halve on failure.
       const double r0 = rep.residual;
-      double alpha = 1.0;
+      const double first_alpha = damping;
+      double alpha = first_alpha;
       bool have_matrix = true;
       for (unsigned ls = 0;; ++ls) {
         trial = solution_;
@@ -166,7 +170,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         // Contact edges that open or close make the residual jump while Newton is still on
         // track, so a full step may raise it moderately; only a blow-up is backtracked.
         const double r = residual_norm();
-        if (!scene_.line_search || r < (alpha == 1.0 ? 3.0 : 1.0) * r0 || ls >= 5) break;
+        if (!scene_.line_search || r < (alpha == first_alpha ? 3.0 : 1.0) * r0 || ls >= 5) break;
         alpha *= 0.5;
         have_matrix = false;
       }

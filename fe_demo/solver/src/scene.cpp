@@ -83,12 +83,16 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("frictional boundaries", "", List(Integer(0, 255)), "boundary ids touching the tool with friction");
   prm.declare_entry("frictionless boundaries", "", List(Integer(0, 255)), "boundary ids touching the tool without");
   prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
+  prm.declare_entry("penalty smoothing", "0", Double(0.0),
+                    "s [m]: the penalty's C1 quadratic transition over -s/2 < g < s/2 (0: the plain penalty)");
   declare_friction(prm);
   prm.leave_subsection();
   prm.enter_subsection("Deformable contact");
   prm.declare_entry("slave boundary", "-1", Integer(-1, 255), "-1: no deformable pair");
   prm.declare_entry("master boundary", "-1", Integer(-1, 255), "");
   prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
+  prm.declare_entry("penalty smoothing", "0", Double(0.0),
+                    "s [m]: the penalty's C1 quadratic transition over -s/2 < g < s/2 (0: the plain penalty)");
   declare_friction(prm);
   prm.leave_subsection();
   prm.enter_subsection("Loading");
@@ -114,6 +118,8 @@ void declare_all(ParameterHandler& prm) {
                     "cut the step when this many Newton iterations in a row have not lowered the residual below"
                     " its lowest so far (Newton cycling between contact states; 0: never)");
   prm.declare_entry("line search", "true", Bool(), "backtracking on the residual norm");
+  prm.declare_entry("damp reversals", "false", Bool(),
+                    "start from half the last step when a Newton correction reverses the previous one");
   prm.declare_entry("hold contact set after", "0", Integer(0, 1000),
                     "Newton iterations after which the set of closed contact points is held fixed until converged,"
                     " then checked (0: never)");
@@ -203,12 +209,14 @@ void read_contact(ParameterHandler& prm, Scene& s, const fs::path& base) {
   s.rigid_contact.frictional_boundaries = id_list(prm.get("frictional boundaries"));
   s.rigid_contact.frictionless_boundaries = id_list(prm.get("frictionless boundaries"));
   s.rigid_contact.penalty = prm.get_double("penalty");
+  s.rigid_contact.smoothing = prm.get_double("penalty smoothing");
   s.rigid_contact.friction = read_friction(prm, base);
   prm.leave_subsection();
   prm.enter_subsection("Deformable contact");
   s.deformable_contact.slave_boundary = prm.get_integer("slave boundary");
   s.deformable_contact.master_boundary = prm.get_integer("master boundary");
   s.deformable_contact.penalty = prm.get_double("penalty");
+  s.deformable_contact.smoothing = prm.get_double("penalty smoothing");
   s.deformable_contact.friction = read_friction(prm, base);
   prm.leave_subsection();
   const bool has_rigid = !s.rigid_contact.frictional_boundaries.empty() || !s.rigid_contact.frictionless_boundaries.empty();
@@ -239,6 +247,7 @@ void read_loading_and_solver(ParameterHandler& prm, Scene& s) {
   s.residual_tolerance = prm.get_double("residual tolerance");
   s.max_cutbacks = static_cast<unsigned>(prm.get_integer("max cutbacks"));
   s.line_search = prm.get_bool("line search");
+  s.reversal_damping = prm.get_bool("damp reversals");
   s.stall_tolerance = prm.get_double("stall tolerance");
   s.stall_iterations = static_cast<unsigned>(prm.get_integer("stall iterations"));
   s.give_up_after = static_cast<unsigned>(prm.get_integer("give up after"));

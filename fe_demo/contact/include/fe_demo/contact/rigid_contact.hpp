@@ -3,9 +3,10 @@
 // analytic surface (rigid_surface.hpp for the gap, normal and tangent conventions).
 //
 //   active   g <= 0 (g = 0 included: at the start of the first step the gaps are exactly 0
-//            and the penalty stiffness must already be in the tangent);
-//            or as held by the solver (contact_activity.hpp);
-//   pressure p = -penalty g (>= 0 unless held closed at g > 0, where friction is open);
+//            and the penalty stiffness must already be in the tangent); or as held by the
+//            solver (contact_activity.hpp);
+//   pressure p = -penalty g, or its smoothed form (normal_penalty.hpp); >= 0 unless held closed
+//            (then friction is open);
 //   slip     Delta gamma = t(x) . ((x - x_start) - rigid_increment): the motion of the body
 //            point relative to the tool over the increment, along the tangent at the current x;
 //   force    f = weight (p n - tau t) on the deformable body [N/m, per unit thickness], with
@@ -16,6 +17,7 @@
 #include "fe_demo/contact/contact_activity.hpp"
 #include "fe_demo/contact/contact_point_state.hpp"
 #include "fe_demo/contact/friction.hpp"
+#include "fe_demo/contact/normal_penalty.hpp"
 #include "fe_demo/contact/rigid_surface.hpp"
 
 #include <Eigen/Core>
@@ -29,7 +31,7 @@ struct RigidContactInput {
   double weight;                   // reference length * quadrature weight [m] (per unit thickness), > 0;
                                    // a constant of the point (not differentiated): p is the force per
                                    // reference length, so pass a reference-configuration weight
-  double penalty;                  // epsilon_N [Pa/m], > 0
+  NormalPenalty normal;            // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
   Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
@@ -52,7 +54,7 @@ struct RigidContactResult {
 // Inactive (g > 0): zero force and tangent, trial = committed with the spring released
 // (elastic slip 0, sliding 0) and active = false: a contact that re-closes starts from a
 // virgin pre-sliding curve, as an open step of the C API does.
-// Throws friction_law::InputError for non-finite input, weight or penalty <= 0, bad surface
+// Throws friction_law::InputError for non-finite input, weight or penalty <= 0, smoothing < 0, bad surface
 // parameters, or a friction update refused by the C API; friction_law::NumericalError for a
 // non-finite result.
 RigidContactResult rigid_contact_point(const PunchSurface& surface, const RigidContactInput& in,

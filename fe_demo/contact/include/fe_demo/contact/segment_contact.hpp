@@ -13,8 +13,9 @@
 //   slave point  x_s = sum_a N_a(xi_s) y_a (slave face nodes, xi_s fixed: a quadrature point);
 //   projection   xi_m: (x_s - x_m(xi_m)) . x_m'(xi_m) = 0, Newton in doubles, then two Newton
 //                steps in Dual<12> so that xi_m carries its exact derivatives;
-//   gap          g = n . (x_s - x_m(xi_m)), active when g <= 0, pressure p = -penalty g (or as held by the
-//                solver, contact_activity.hpp: then p < 0 at g > 0 is possible, friction open);
+//   gap          g = n . (x_s - x_m(xi_m)), active when g <= 0, pressure p = -penalty g, or their smoothed
+//                forms (normal_penalty.hpp); or as held by the solver (contact_activity.hpp: then
+//                p < 0 is possible, friction open);
 //   slip         Delta gamma = lambda (S(xi_m) - S_committed), S the reference coordinate of
 //                the master material point (below), lambda = |x_m'|/|X_m'| the current stretch
 //                of the master at xi_m: the slip of the slave over the master material,
@@ -34,6 +35,7 @@
 #include "fe_demo/contact/contact_activity.hpp"
 #include "fe_demo/contact/contact_point_state.hpp"
 #include "fe_demo/contact/friction.hpp"
+#include "fe_demo/contact/normal_penalty.hpp"
 
 #include <Eigen/Core>
 
@@ -65,7 +67,7 @@ struct SegmentContactInput {
   double master_xi_guess;            // start of the projection (find_master_segment's xi)
   double weight;                     // reference length * quadrature weight [m] (slave side), > 0;
                                      // the force uses w lambda_s, its current length
-  double penalty;                    // epsilon_N [Pa/m], > 0
+  NormalPenalty normal;              // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
   Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
@@ -90,7 +92,7 @@ struct SegmentContactResult {
 // Inactive (g > 0): zero forces and tangent, trial = committed with the spring released and
 // active = false (still recording where the point projects).
 // Throws friction_law::InputError for non-finite input, xi_s outside [0, 1], weight or penalty
-// <= 0, a degenerate master or slave reference chord, or a friction update refused by the C API;
+// <= 0, smoothing < 0, a degenerate master or slave reference chord, or a friction update refused by the C API;
 // friction_law::NumericalError when the projection fails (no closest point near the guess, a
 // degenerate master) or a result is not finite.
 SegmentContactResult segment_contact_point(const SegmentContactInput& in, const FrictionSettings& friction,

@@ -1,7 +1,8 @@
 #pragma once
-// What one Newton solve of a load step reports, and the two rules besides the residual tolerance
-// that end it early: accepting a step that has stalled just above the tolerance, and giving up on
-// a step that makes no progress (so the cut-back comes after a few iterations instead of all).
+// What one Newton solve of a load step reports, the rules besides the residual tolerance that end
+// it early (accepting a step that has stalled just above the tolerance; giving up on a step that
+// makes no progress or cycles, so the cut-back comes after a few iterations instead of all), and
+// the damping of a correction that reverses the last one.
 #include "fe_demo/solver/scene.hpp"
 
 #include <limits>
@@ -55,6 +56,18 @@ inline bool without_progress(const StepReport& rep, const Scene& scene) {
 inline bool cycling(const StepReport& rep, const Scene& scene) {
   return scene.give_up_without_new_best > 0 && rep.iterations >= rep.best_iteration + scene.give_up_without_new_best &&
          rep.best_residual > scene.stall_tolerance * rep.reference;
+}
+
+// A Newton correction that nearly reverses the previous one (cosine below -1/2) is Newton
+// jumping to and fro across a kink of the contact forces: a point switching between stick and
+// slip, each state sending the solution to where the other holds. The step then starts from half
+// the previous start, which walks onto the kink; any other correction starts from the full step.
+template <class Vector>
+double reversal_damping(const Vector& du, const Vector& previous_du, double previous_damping, bool enabled) {
+  if (!enabled) return 1.0;
+  const double norms = du.l2_norm() * previous_du.l2_norm();
+  const bool reversed = norms > 0.0 && (du * previous_du) < -0.5 * norms;
+  return reversed ? 0.5 * previous_damping : 1.0;
 }
 
 }  // namespace fe_demo::solver

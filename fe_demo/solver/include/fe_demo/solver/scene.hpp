@@ -32,6 +32,7 @@ struct RigidContactScene {
   std::vector<unsigned> frictional_boundaries;    // boundary ids that touch the tool with friction
   std::vector<unsigned> frictionless_boundaries;  // ... and without
   double penalty = 0.0;                           // epsilon_N [Pa/m]
+  double smoothing = 0.0;                         // s [m] (contact/normal_penalty.hpp)
   FrictionScene friction;
 };
 
@@ -39,6 +40,7 @@ struct DeformableContactScene {
   int slave_boundary = -1;   // -1: no deformable pair
   int master_boundary = -1;
   double penalty = 0.0;      // [Pa/m]
+  double smoothing = 0.0;    // s [m] (contact/normal_penalty.hpp)
   FrictionScene friction;
 };
 
@@ -96,6 +98,7 @@ struct Scene {
   unsigned give_up_without_new_best = 0;  // iterations without a new lowest residual before a step is cut (0: never)
   unsigned hold_contact_set_after = 0;  // Newton iterations before the contact set is held (0: never)
   unsigned last_resort_hold_after = 0;  // a step failed at the last cut-back is tried once more, held after this (0: never)
+  bool reversal_damping = false;         // halve a Newton correction that reverses the last one
   double contact_set_tolerance = 1e-4;  // gap violation that flips a held point, per element size
   unsigned output_every = 0;         // VTU every n converged steps (0: stage ends only)
 };
