@@ -62,13 +62,18 @@ void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const Loa
       }
     return;
   }
-  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, scale * scene_.rigid_contact.penalty, with_matrix);
+  // The smoothing serves the contact edge that closes during loading; in the release, where the
+  // penalties fall by decades and points only open, the plain penalty converges more surely.
+  const auto normal = [&](const auto& pair) {
+    return contact::NormalPenalty{scale * pair.penalty, load.releasing ? 0.0 : pair.smoothing};
+  };
+  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, normal(scene_.rigid_contact), with_matrix);
   if (!slave_points_.empty())
-    assemble_deformable_contact(u, scale * scene_.deformable_contact.penalty, !load.releasing, with_matrix);
+    assemble_deformable_contact(u, normal(scene_.deformable_contact), !load.releasing, with_matrix);
 }
 
-void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, double penalty,
-                                            bool with_matrix) {
+void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load,
+                                            const contact::NormalPenalty& normal, bool with_matrix) {
   const Tool tool = current_tool(scene_.tool, load.tool_displacement);
   const Eigen::Vector2d rigid_increment = load.tool_displacement - committed_load_.tool_displacement;
   const contact::FrictionSettings frictionless{};
@@ -80,7 +85,7 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto x0 = current_nodes(face, committed_solution_);
     const auto N = face_shape(face_quadrature_.point(p.q)[0]);
     contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
-                                  {penalty, scene_.rigid_contact.smoothing}, activity_of(p)};
+                                  normal, activity_of(p)};
     for (unsigned a = 0; a < 3; ++a) {
       in.x += N[a] * x[a];
       in.x_start += N[a] * x0[a];
@@ -105,8 +110,8 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
   }
 }
 
-void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, double penalty, bool frictional,
-                                                 bool with_matrix) {
+void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, const contact::NormalPenalty& normal,
+                                                 bool frictional, bool with_matrix) {
   const contact::FrictionSettings frictionless{};
   const auto& friction = frictional ? deformable_friction_.settings : frictionless;
   std::vector<contact::NodeTriple> segments;
@@ -144,7 +149,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
                                           hit.index,
                                           hit.xi,
                                           p.weight,
-                                          {penalty, scene_.deformable_contact.smoothing},
+                                          normal,
                                           activity_of(p)};
     const auto res = contact::segment_contact_point(in, friction, p.committed);
     record(p, res);

@@ -126,8 +126,10 @@ class ContactProblem {
 
   // contact_assembly.cpp
   void assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix);
-  void assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, double penalty, bool with_matrix);
-  void assemble_deformable_contact(const dealii::Vector<double>& u, double penalty, bool frictional, bool with_matrix);
+  void assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load, const contact::NormalPenalty& normal,
+                              bool with_matrix);
+  void assemble_deformable_contact(const dealii::Vector<double>& u, const contact::NormalPenalty& normal, bool frictional,
+                                   bool with_matrix);
   std::vector<Eigen::Vector2d> current_nodes(const ContactFace& f, const dealii::Vector<double>& u) const;
 
   // newton.cpp
