@@ -313,6 +313,24 @@ TEST(FeMeasureArcSelection, TransitionZoneIsCutWhereCurvatureLeavesTheTolerance)
   }
 }
 
+// After springback the strip is fitted over the nodes of the loaded arc (fit_bend_arc): over the
+// selection's own nodes it is the same fit, over the arc's nodes of a wider polyline the exact
+// radius, and a range that is too short or beyond the polyline is refused.
+TEST(FeMeasureArcSelection, GivenArcIsFittedOverExactlyItsNodes) {
+  const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120;  // node 120 is the tangent point
+  const Points mid = strip_midline(r, wrap, 5e-3, 15e-3, h);
+  const fm::BendMeasurement selected = fm::measure_bend_radius(mid);
+  EXPECT_EQ(fm::fit_bend_arc(mid, selected.arc.first, selected.arc.last).circle.radius, selected.fit.circle.radius);
+  const fm::CircleFit arc_only = fm::fit_bend_arc(mid, 0, 120);
+  EXPECT_NEAR(arc_only.circle.radius, r, 1e-8 * r);
+  EXPECT_NEAR(arc_only.arc_angle, wrap, 1e-6);
+  EXPECT_EQ(arc_only.points_used, 121u);
+  // Taking in the transition beyond the tangent point raises the fitted radius.
+  EXPECT_GT(fm::fit_bend_arc(mid, 0, 140).circle.radius, r * (1 + 1e-4));
+  EXPECT_THROW(fm::fit_bend_arc(mid, 10, 11), fm::FitError);
+  EXPECT_THROW(fm::fit_bend_arc(mid, 0, static_cast<std::size_t>(mid.cols())), fm::FitError);
+}
+
 // The rule does not depend on which way the strip bends or in which order its nodes come.
 TEST(FeMeasureArcSelection, MirroredAndReversedMidlinesGiveTheSameRadius) {
   const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120;

@@ -32,6 +32,14 @@ TEST(FeSolver, StripBendingShortStrokeTakesTheNoseAndSpringsBack) {
   EXPECT_NEAR(loaded, nose, 0.01 * nose);
   EXPECT_GT(released, loaded);
   EXPECT_NEAR(released, 28.25e-3, 0.05 * 28.25e-3);
+  // Both radii come from the same nodes: the loaded arc, which starts at the symmetry axis and
+  // spans the nose contact (4 mm of stroke wrap the strip some 10-30 degrees round it).
+  const auto& arc = run.at("R_f_arc");
+  EXPECT_EQ(arc.at("first_node").get<int>(), 0);
+  EXPECT_GT(arc.at("last_node").get<int>(), 4);
+  EXPECT_GT(arc.at("angle").get<double>(), 0.1);
+  EXPECT_LT(arc.at("angle").get<double>(), 0.6);
+  EXPECT_GT(run.at("R_f_springback_reselected_arc").get<double>(), loaded);
   std::filesystem::remove_all(out);
 }
 

@@ -129,7 +129,7 @@ void ContactProblem::summarise_step(unsigned stage, double time, const LoadState
 void ContactProblem::measure_loaded_state() {
   loaded_summary_ = history_.back();
   loaded_midline_ = strip_midline();
-  loaded_radius_ = formed_radius(loaded_midline_);
+  loaded_arc_ = formed_arc(loaded_midline_);
   const auto& points = slave_points_.empty() ? rigid_points_ : slave_points_;
   double area = 0.0, force = 0.0, mu_sum = 0.0;
   unsigned mu_count = 0;
@@ -219,7 +219,11 @@ int ContactProblem::run() {
   if (scene_.release) {
     if (!release_strip()) return stop_with_failure(now() - start_time_);
     springback_midline_ = strip_midline();
-    springback_radius_ = formed_radius(springback_midline_);
+    // Over the nodes the loaded arc was formed on: the sprung-back strip's curvature varies
+    // along them (by about 10 % in the default scene), and an arc selected afresh slides along
+    // it with tiny changes of the shape (docs/fe-demo-measure.md, "After springback").
+    springback_radius_ = radius_over(loaded_arc_, springback_midline_);
+    springback_reselected_ = formed_arc(springback_midline_).radius;
     write_vtu("springback");
   }
   std::fprintf(stderr, "\n");

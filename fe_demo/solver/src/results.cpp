@@ -114,14 +114,32 @@ std::vector<Eigen::Vector2d> ContactProblem::strip_midline() const {
   return line;
 }
 
-double ContactProblem::formed_radius(const std::vector<Eigen::Vector2d>& midline) const {
-  if (midline.size() < 5) return std::nan("");
+namespace {
+measure::Points as_points(const std::vector<Eigen::Vector2d>& midline) {
   measure::Points pts(2, static_cast<Eigen::Index>(midline.size()));
   for (std::size_t i = 0; i < midline.size(); ++i) pts.col(static_cast<Eigen::Index>(i)) = midline[i];
+  return pts;
+}
+}  // namespace
+
+// The mid-line's own constant-curvature arc and its radius (docs/fe-demo-measure.md).
+FormedArc ContactProblem::formed_arc(const std::vector<Eigen::Vector2d>& midline) const {
+  if (midline.size() < 5) return {};
   try {
-    return measure::measure_bend_radius(pts).fit.circle.radius;
+    const measure::BendMeasurement m = measure::measure_bend_radius(as_points(midline));
+    return {true, m.arc.first, m.arc.last, m.fit.circle.radius, m.fit.arc_angle};
   } catch (const std::exception&) {
-    return std::nan("");  // no curved arc (e.g. before any bending): reported as null
+    return {};  // no curved arc: reported as null
+  }
+}
+
+// The radius of `midline` fitted over the nodes of `arc` (found on another state of the strip).
+double ContactProblem::radius_over(const FormedArc& arc, const std::vector<Eigen::Vector2d>& midline) const {
+  if (!arc.found || arc.last >= midline.size()) return std::nan("");
+  try {
+    return measure::fit_bend_arc(as_points(midline), arc.first, arc.last).circle.radius;
+  } catch (const std::exception&) {
+    return std::nan("");
   }
 }
 
@@ -141,8 +159,13 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["name"] = scene_.name;
   j["completed"] = completed;
   j["message"] = message;
-  j["R_f_loaded"] = number_or_null(loaded_radius_);
+  j["R_f_loaded"] = number_or_null(loaded_arc_.radius);
   j["R_f_springback"] = number_or_null(springback_radius_);
+  // After springback the curvature along the formed arc is no longer constant; the radius over
+  // an arc selected afresh on it is kept for comparison (docs/fe-demo-measure.md).
+  j["R_f_springback_reselected_arc"] = number_or_null(springback_reselected_);
+  if (loaded_arc_.found)
+    j["R_f_arc"] = {{"first_node", loaded_arc_.first}, {"last_node", loaded_arc_.last}, {"angle", loaded_arc_.angle}};
   j["p_max"] = loaded_summary_.p_max;
   j["p_mean"] = loaded_p_mean_;
   j["mu_mean"] = loaded_mu_mean_;
@@ -160,7 +183,7 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["limiting_displacement"] = scene_.deformable_contact.friction.limiting_displacement;
   j["rigid_law"] = scene_.rigid_contact.friction.law_file;
   if (!scene_.parameters_json.empty()) j["scene"] = nlohmann::json::parse(scene_.parameters_json);
-  j["units"] = {{"R_f", "m"}, {"p", "Pa"}, {"wall_time", "s"}};
+  j["units"] = {{"R_f", "m"}, {"p", "Pa"}, {"wall_time", "s"}, {"angle", "rad"}};
   write_atomically(scene_.output_directory + "/run.json", [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }
 

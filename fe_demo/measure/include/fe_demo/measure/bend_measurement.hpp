@@ -21,4 +21,11 @@ struct BendMeasurement {
 // `midline` ordered along the strip (one point per column, metres).
 BendMeasurement measure_bend_radius(const Points& midline, const BendMeasurementOptions& options = {});
 
+// The circle fit over points first..last (inclusive) of `midline`, given instead of selected:
+// after springback the strip is re-measured over the nodes that formed the loaded arc, because
+// its own curvature is no longer constant there (docs/fe-demo-measure.md, "After springback").
+// Throws FitError if last < first + 2 or last is outside the polyline.
+CircleFit fit_bend_arc(const Points& midline, std::size_t first, std::size_t last,
+                       const BendMeasurementOptions& options = {});
+
 }  // namespace fe_demo::measure
