@@ -33,7 +33,7 @@ def main():
     png = os.path.join(out, "convergence.png")
     script = (f"set terminal pngcairo noenhanced size 800,550 font 'DejaVu Sans,10'\nset output '{png}.tmp'\n"
               "set logscale x\nset xlabel 'dofs'\nset ylabel 'R_f after springback [mm]'\nset grid\n"
-              "set key bottom right box opaque\nset title 'Formed radius against mesh and step size (default scene)'\n"
+              "set key outside bottom center horizontal maxcols 2 box\nset title 'Formed radius against mesh and step size (default scene)'\n"
               "plot " + ", ".join(f"'-' using 1:2 with {style} lw 1.5 title '{name}'" for name, _, style in curves) + "\n"
               + "".join(series(out, runs) for _, runs, _ in curves))
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
