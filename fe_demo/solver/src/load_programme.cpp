@@ -220,7 +220,7 @@ int ContactProblem::run() {
     if (!release_strip()) return stop_with_failure(now() - start_time_);
     springback_midline_ = strip_midline();
     // Over the nodes the loaded arc was formed on: the sprung-back strip's curvature varies
-    // along them (by about 10 % in the default scene), and an arc selected afresh slides along
+    // along them (by about 12 % in the default scene), and an arc selected afresh slides along
     // it with tiny changes of the shape (docs/fe-demo-measure.md, "After springback").
     springback_radius_ = radius_over(loaded_arc_, springback_midline_);
     springback_reselected_ = formed_arc(springback_midline_).radius;
