@@ -153,8 +153,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       previous_du = du;
       // Full step first, with the tangent (usually accepted, then reused); halve on failure.
       const double r0 = rep.residual;
-      const double first_alpha = damping;
-      double alpha = first_alpha;
+      double alpha = damping;
       bool have_matrix = true;
       for (unsigned ls = 0;; ++ls) {
         trial = solution_;
@@ -170,7 +169,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         // Contact edges that open or close make the residual jump while Newton is still on
         // track, so a full step may raise it moderately; only a blow-up is backtracked.
         const double r = residual_norm();
-        if (!scene_.line_search || r < (alpha == first_alpha ? 3.0 : 1.0) * r0 || ls >= 5) break;
+        if (!scene_.line_search || r < (alpha == damping ? 3.0 : 1.0) * r0 || ls >= 5) break;
         alpha *= 0.5;
         have_matrix = false;
       }

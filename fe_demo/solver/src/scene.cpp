@@ -21,6 +21,14 @@ using dealii::Patterns::List;
 using dealii::Patterns::Selection;
 namespace fs = std::filesystem;
 
+// The normal law of a contact pair (fe_demo/contact/normal_penalty.hpp).
+void declare_penalty(ParameterHandler& prm) {
+  prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
+  prm.declare_entry("penalty smoothing", "0", Double(0.0),
+                    "s [m]: the pressure rises as a C1 quadratic over the first s of penetration (0: the plain"
+                    " penalty)");
+}
+
 void declare_friction(ParameterHandler& prm) {
   prm.enter_subsection("Friction");
   prm.declare_entry("law", "none", dealii::Patterns::Anything(),
@@ -82,17 +90,13 @@ void declare_all(ParameterHandler& prm) {
   prm.enter_subsection("Rigid contact");
   prm.declare_entry("frictional boundaries", "", List(Integer(0, 255)), "boundary ids touching the tool with friction");
   prm.declare_entry("frictionless boundaries", "", List(Integer(0, 255)), "boundary ids touching the tool without");
-  prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
-  prm.declare_entry("penalty smoothing", "0", Double(0.0),
-                    "s [m]: the penalty's C1 quadratic transition over -s/2 < g < s/2 (0: the plain penalty)");
+  declare_penalty(prm);
   declare_friction(prm);
   prm.leave_subsection();
   prm.enter_subsection("Deformable contact");
   prm.declare_entry("slave boundary", "-1", Integer(-1, 255), "-1: no deformable pair");
   prm.declare_entry("master boundary", "-1", Integer(-1, 255), "");
-  prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
-  prm.declare_entry("penalty smoothing", "0", Double(0.0),
-                    "s [m]: the penalty's C1 quadratic transition over -s/2 < g < s/2 (0: the plain penalty)");
+  declare_penalty(prm);
   declare_friction(prm);
   prm.leave_subsection();
   prm.enter_subsection("Loading");
