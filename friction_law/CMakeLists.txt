@@ -47,6 +47,10 @@ endforeach()
 # (and libgcc_s, the unwinder libstdc++ itself requires).
 file(GLOB PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/capi/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/interfaces/*.cpp)
+# The soname carries the C API's ABI version, read from the header so the two cannot drift apart.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/friction_law/friction_law.h _abi_line
+  REGEX "^#define FRICTION_LAW_ABI_VERSION [0-9]+$")
+string(REGEX REPLACE "^#define FRICTION_LAW_ABI_VERSION " "" FRICTION_LAW_ABI_VERSION "${_abi_line}")
 add_library(static_friction_plugin SHARED ${RUNTIME_SOURCES} ${PLUGIN_SOURCES})
 target_include_directories(static_friction_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(static_friction_plugin PRIVATE FRICTION_LAW_BUILDING_PLUGIN)
@@ -54,7 +58,7 @@ target_link_libraries(static_friction_plugin PRIVATE nlohmann_json::nlohmann_jso
 set(STATIC_FRICTION_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/interfaces/static_friction.map CACHE INTERNAL "")
 set_target_properties(static_friction_plugin PROPERTIES
   OUTPUT_NAME static_friction
-  SOVERSION 1
+  SOVERSION ${FRICTION_LAW_ABI_VERSION}
   C_VISIBILITY_PRESET hidden
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

@@ -204,8 +204,43 @@ TEST(CApi, StickSlipIsTheRuntimeUpdateBitForBit) {
       }
       for (int i = 0; i < 4; ++i) EXPECT_TRUE(same_bits(r.dtau_dgamma[i], cr.dtau_dgamma[i]));
       EXPECT_TRUE(same_bits(r.dissipation_increment, cr.dissipation_increment));
+      EXPECT_TRUE(same_bits(r.traction_limit, cr.traction_limit));
+      EXPECT_TRUE(same_bits(r.mu_s, ev.mu_s));
       EXPECT_EQ(r.branch, static_cast<int>(cr.branch));
     }
+}
+
+// ABI 2: the result reports mu_s and the traction bound, so a solver needs no second evaluation.
+// The bound is tau_s = mu_s p on first sliding and dynamic_ratio tau_s once the state slides;
+// on the slip branch |tau| equals it; an open contact reports zeros.
+TEST(CApi, StickSlipReportsMuAndTractionLimit) {
+  Handle h(power_law_file);
+  const auto law = friction_law::runtime::Law::from_file(power_law_file);
+  friction_law_contact c;
+  friction_law_contact_init(&c, R_a, E);
+  c.dynamic_ratio = 0.8;
+  const double p = 3e5;
+  const auto ev = law.evaluate(p, R_a, E);
+  friction_law_stick_slip_input in{p, {0.5 * ev.delta_l, 0.0}, 0};
+  friction_law_slip_state s{{0.0, 0.0}, 0.0, 0.0, 0};
+  friction_law_stick_slip_result r = blank_result();
+  ASSERT_GE(friction_law_stick_slip(h.law, 1, &c, &in, &s, &r, nullptr), 0);
+  EXPECT_EQ(r.branch, FRICTION_LAW_BRANCH_STICK);
+  EXPECT_DOUBLE_EQ(r.mu_s, ev.mu_s);
+  EXPECT_DOUBLE_EQ(r.traction_limit, ev.mu_s * p);
+  EXPECT_LT(std::fabs(r.traction[0]), r.traction_limit);
+
+  s.sliding = 1;
+  in.slip_increment[0] = 5.0 * ev.delta_l;
+  ASSERT_GE(friction_law_stick_slip(h.law, 1, &c, &in, &s, &r, nullptr), 0);
+  EXPECT_EQ(r.branch, FRICTION_LAW_BRANCH_SLIP);
+  EXPECT_DOUBLE_EQ(r.traction_limit, 0.8 * ev.tau_s);
+  EXPECT_DOUBLE_EQ(std::fabs(r.traction[0]), r.traction_limit);
+
+  in.open = 1;
+  ASSERT_GE(friction_law_stick_slip(h.law, 1, &c, &in, &s, &r, nullptr), 0);
+  EXPECT_EQ(r.mu_s, 0.0);
+  EXPECT_EQ(r.traction_limit, 0.0);
 }
 
 // Tangents of the C API's update (the law re-evaluated at p +- h) against central differences.

@@ -32,7 +32,7 @@ extern "C" {
 /* Bumped on any change of a struct layout, a signature or the meaning of a code. Compare
  * friction_law_abi_version() (the library loaded) with FRICTION_LAW_ABI_VERSION (the header
  * compiled against) before anything else. */
-#define FRICTION_LAW_ABI_VERSION 1
+#define FRICTION_LAW_ABI_VERSION 2
 
 /* Status codes. >= 0: values written. */
 enum {
@@ -132,6 +132,9 @@ typedef struct friction_law_stick_slip_result {
   double dtau_dp[2];           /* d tau_i/d p [-] */
   double plastic_slip[2];      /* slip not stored in the spring [m] */
   double dissipation_increment; /* tau . plastic slip [J/m^2] >= 0 */
+  double mu_s;                 /* the law's mu_s at the pressure [-] (0 when open) */
+  double traction_limit;       /* |tau| bound of this increment: tau_s, times dynamic_ratio while
+                                  sliding [Pa] (0 when open) */
   friction_law_slip_state state; /* end-of-increment state */
   int branch;                  /* FRICTION_LAW_BRANCH_* */
   int law_status;              /* status of the law evaluation at p (FRICTION_LAW_OK when open) */

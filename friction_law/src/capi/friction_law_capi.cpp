@@ -130,6 +130,7 @@ int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& cont
   input.slip_increment = {in.slip_increment[0], in.slip_increment[1]};
   input.open = in.open != 0;
   int law_status = FRICTION_LAW_OK;
+  double mu_s = 0.0;
   // The law is read only for a closed contact (an open one, or p <= 0, takes the open branch);
   // a NaN pressure is not <= 0 and fails in the evaluation.
   if (!input.open && !(in.pressure <= 0.0)) {
@@ -137,6 +138,7 @@ int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& cont
     law_status = to_code(e.status);
     if (law_status < 0) return law_status;
     input.law = {e.tau_s, e.dtau_dp, e.delta_l, e.ddelta_dp};
+    mu_s = e.mu_s;
   }
   SlipState s;
   s.elastic_slip = {start.elastic_slip[0], start.elastic_slip[1]};
@@ -155,6 +157,8 @@ int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& cont
   }
   for (int i = 0; i < 4; ++i) out.dtau_dgamma[i] = r.dtau_dgamma[i];
   out.dissipation_increment = r.dissipation_increment;
+  out.mu_s = mu_s;
+  out.traction_limit = r.traction_limit;
   out.state.accumulated_slip = r.state.accumulated_slip;
   out.state.dissipation = r.state.dissipation;
   out.state.sliding = r.state.sliding ? 1 : 0;

@@ -85,6 +85,7 @@ void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start,
     r.dtau_dp[i] = sp.dk_dp * u[i];
     r.state.elastic_slip[i] = u[i];
   }
+  r.traction_limit = sp.tau_lim;
   r.state.accumulated_slip = start.accumulated_slip;
   r.state.dissipation = start.dissipation;
   r.branch = Branch::stick;
@@ -107,6 +108,7 @@ void slip_result(int n, const Spring& sp, const Vec& u, double u_len, const Slip
     r.state.elastic_slip[i] = sp.slip_limit * dir[i];
   }
   r.dissipation_increment = sp.tau_lim * slip;
+  r.traction_limit = sp.tau_lim;
   r.state.accumulated_slip = start.accumulated_slip + slip;
   r.state.dissipation = start.dissipation + r.dissipation_increment;
   r.state.sliding = true;

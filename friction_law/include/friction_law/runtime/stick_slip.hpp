@@ -59,6 +59,7 @@ struct StickSlipResult {
   std::array<double, 2> dtau_dp{};      // d tau_i/d p [-]
   std::array<double, 2> plastic_slip{}; // Delta gamma_slip, the part of Delta gamma not stored in the spring [m]
   double dissipation_increment = 0.0;   // tau . Delta gamma_slip [J/m^2], >= 0
+  double traction_limit = 0.0;          // |tau| bound: tau_s, times dynamic_ratio while sliding [Pa]; 0 when open
   SlipState state{};                    // end-of-increment state: store it only when the increment is accepted
   Branch branch = Branch::open;
 };
