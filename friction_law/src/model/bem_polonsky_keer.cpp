@@ -40,28 +40,47 @@ void exact_displacement(Compliance& k, const PkProblem& pr, PkState& s, double s
   s.u_exact = true;
 }
 
-// Gap, contact set, Σ_{I_c} g² and the KKT violation (returned, in metres) in one sweep.
-double gap_and_residual(const PkProblem& pr, PkState& s, double z, double& g_norm) {
+// Sums over I_c of the new gap: Σ g² and Σ g·t with the previous direction t.
+struct GapSums {
+  double g_norm = 0.0, g_dot_t = 0.0;
+};
+
+// Gap, contact set, the sums and the KKT violation (returned, in metres) in one sweep.
+double gap_and_residual(const PkProblem& pr, PkState& s, double z, GapSums& sums) {
   double worst = 0.0;
-  g_norm = 0.0;
+  sums = {};
   for (std::size_t i = 0; i < s.p.size(); ++i) {
     const double g = z - pr.heights[i] + s.u[i];
     s.g[i] = g;
     s.active[i] = s.p[i] > 0.0;
     const double v = s.active[i] ? std::abs(g) : std::max(0.0, -g);
-    if (s.active[i]) g_norm += g * g;
+    if (s.active[i]) sums.g_norm += g * g, sums.g_dot_t += g * s.t[i];
     worst = v > worst ? v : worst;
     if (std::isnan(v)) return std::numeric_limits<double>::quiet_NaN();
   }
   return worst;
 }
 
+// δ of PK's step 4, with a restart (δ = 0) when the previous direction has lost its conjugacy.
+// For a fixed contact set the exact line search leaves Σ g·t_old = 0 on I_c; cells entering or
+// leaving I_c break that, and the new direction's descent Σ g·t = Σ g² + δ Σ g·t_old is then
+// spoilt by the old one. Restarting when |δ Σ g·t_old| > 0.1 Σ g² (Powell's test, Math. Prog. 12,
+// 1977, with t for the old gradient) keeps Σ g·t >= 0.9 Σ g² > 0. PK restart whenever cells
+// enter (their step 9); that restarts far more often and, on large maps, loses the conjugacy
+// the iteration needs (docs/performance-bem.md).
+double conjugate_factor(const PkState& s, const GapSums& g) {
+  if (s.restart || s.g_norm_old <= 0.0) return 0.0;
+  const double delta = g.g_norm / s.g_norm_old;
+  return std::abs(delta * g.g_dot_t) > 0.1 * g.g_norm ? 0.0 : delta;
+}
+
 // Steps 3–6: conjugate direction t on I_c (0 elsewhere), r = K t/E*, and the step length. Under
 // load control r is taken zero-mean on I_c so the step keeps the load: Σ (r − r̄) t = Σ r t − r̄ Σ t.
 // Returns 0 when there is no usable descent on I_c (see the caller).
-double direction_and_step(Compliance& k, const PkProblem& pr, PkState& s, double g_norm) {
-  const double beta = (s.restart || s.g_norm_old <= 0.0) ? 0.0 : g_norm / s.g_norm_old;
-  s.g_norm_old = g_norm;
+double direction_and_step(Compliance& k, const PkProblem& pr, PkState& s, const GapSums& g) {
+  const double beta = conjugate_factor(s, g);
+  s.g_norm_old = g.g_norm;
+  s.restart = false;
   double sum_r = 0.0, sum_t = 0.0, sum_gt = 0.0, sum_rt = 0.0;
   std::size_t count = 0;
   k.apply(
@@ -80,21 +99,20 @@ double direction_and_step(Compliance& k, const PkProblem& pr, PkState& s, double
 }
 
 // Steps 7–9: move on I_c, project onto p ≥ 0, let penetrating free cells in with p = −τ' g.
-// Returns the number of cells whose status changed and adds the new Σ p to `sum`.
+// Returns the number of cells whose status changed and adds the new Σ p to `sum`. (The restart
+// of step 9 is conjugate_factor's test.)
 std::size_t move_pressure(PkState& s, double tau, double overlap_tau, double& sum) {
   std::size_t changed = 0;
-  bool overlap = false;
   sum = 0.0;
   for (std::size_t i = 0; i < s.p.size(); ++i) {
     if (s.active[i]) {
       s.p[i] -= tau * s.t[i];
       if (s.p[i] < 0.0) s.p[i] = 0.0, ++changed;
     } else if (s.g[i] < 0.0) {
-      s.p[i] = -overlap_tau * s.g[i], ++changed, overlap = true;
+      s.p[i] = -overlap_tau * s.g[i], ++changed;
     }
     sum += s.p[i];
   }
-  s.restart = overlap;  // PK step 9: new contact cells break conjugacy
   return changed;
 }
 
@@ -145,8 +163,8 @@ PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<dou
   int iterations = 0;
   for (;;) {
     const double z = flat_height(pr, s);
-    double g_norm = 0.0;
-    const double residual = gap_and_residual(pr, s, z, g_norm) / height_range;
+    GapSums sums;
+    const double residual = gap_and_residual(pr, s, z, sums) / height_range;
     if (std::isnan(residual)) throw NumericalError("BEM: residual became NaN");
     const bool done = residual <= pr.tolerance;
     if (done || iterations >= pr.max_iterations) {
@@ -158,7 +176,7 @@ PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<dou
       return {std::move(s.p), std::move(s.u), z, iterations, residual, done};
     }
     ++iterations;
-    const double tau = direction_and_step(k, pr, s, g_norm);
+    const double tau = direction_and_step(k, pr, s, sums);
     if (tau == 0.0) {  // only the overlap step can make progress
       std::fill(s.t.begin(), s.t.end(), 0.0);
       std::fill(s.r.begin(), s.r.end(), 0.0);
