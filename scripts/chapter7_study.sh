@@ -20,7 +20,9 @@ figure_model=deterministic
 for model in $models; do
   progress "sweep, $model model -> $data/results_$model.csv"
   "$exe" sweep --config "$config" --model "$model" --results "$data/results_$model.csv" --quiet >/dev/null
-  "$exe" fit --results "$data/results_$model.csv" --E-ref 13.5e6 --Ra-ref 0.6e-6 --json \
+  # --include-invalid: the Table 7.1 fits keep every row (rows past a model's validity are counted
+  # in valid_rows of the fit JSON; docs/theory/full-contact.md).
+  "$exe" fit --results "$data/results_$model.csv" --E-ref 13.5e6 --Ra-ref 0.6e-6 --json --include-invalid \
     --output "friction_law/laws/table7_1_$model.json" --name "table7_1_$model" \
     --source "$config with --model $model (scripts/chapter7_study.sh)" | write "$data/fit_$model.json"
   # Mean over the surfaces of every grid point: p_n R_a E F_s delta_l mu_s.

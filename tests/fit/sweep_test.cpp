@@ -141,7 +141,7 @@ TEST_F(SweepFiles, TornLastLineIsDroppedAndRecomputed) {
 TEST_F(SweepFiles, MalformedMiddleLineIsAnErrorNamingTheLine) {
   {
     std::ofstream out(file("bad.csv"));
-    out << sweep_csv_header << "\nnot,a,row\n1,0,1,1,1,1,1,1,1,1,1,1,1,1\n";
+    out << sweep_csv_header << "\nnot,a,row\n1,0,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n";
   }
   try {
     read_sweep_results(file("bad.csv"));

@@ -49,6 +49,8 @@ SweepRow statistical_task(const SweepConfig& c, const SweepTask& t) {
   row.limiting_displacement = r.limiting_displacement;
   row.real_area = r.contact.real_area;
   row.area_fraction = r.contact.area_fraction;
+  // This model reports no spot sizes at sliding: its summits must at least fit in A_n.
+  row.friction_force_valid = row.limiting_displacement_valid = r.contact.area_fraction <= 1.0;
   return row;
 }
 
@@ -74,6 +76,8 @@ SweepRow map_model_task(const SweepConfig& c, const SweepTask& t, ContactModelKi
   row.limiting_displacement = r.friction.limiting_displacement;
   row.real_area = r.real_area * scale;
   row.area_fraction = r.area_fraction;
+  row.friction_force_valid = r.validity.friction_force;
+  row.limiting_displacement_valid = r.validity.limiting_displacement;
   return row;
 }
 

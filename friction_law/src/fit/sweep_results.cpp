@@ -11,14 +11,15 @@
 namespace friction_law::fit {
 
 const char* const sweep_csv_header =
-    "index,point,sample,seed,p_n_Pa,R_a_m,E_Pa,F_s_N,delta_l_m,mu_s,tau_s_Pa,A_r_m2,area_fraction,seconds";
+    "index,point,sample,seed,p_n_Pa,R_a_m,E_Pa,F_s_N,delta_l_m,mu_s,tau_s_Pa,A_r_m2,area_fraction,"
+    "F_s_valid,delta_l_valid,seconds";
 
 std::string format_row(const SweepRow& r) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%zu,%zu,%d,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.6g",
+  std::snprintf(buf, sizeof buf, "%zu,%zu,%d,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g",
                 r.index, r.point, r.sample, static_cast<unsigned long long>(r.seed), r.pressure, r.roughness,
                 r.modulus, r.friction_force, r.limiting_displacement, r.coefficient, r.shear_strength, r.real_area,
-                r.area_fraction, r.seconds);
+                r.area_fraction, r.friction_force_valid ? 1 : 0, r.limiting_displacement_valid ? 1 : 0, r.seconds);
   return buf;
 }
 
@@ -26,13 +27,16 @@ namespace {
 
 bool parse_row(const std::string& line, SweepRow& r) {
   unsigned long long seed = 0;
-  int used = 0;
-  const int n = std::sscanf(line.c_str(), "%zu,%zu,%d,%llu,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg%n", &r.index,
+  int used = 0, fs_valid = -1, dl_valid = -1;
+  const int n = std::sscanf(line.c_str(), "%zu,%zu,%d,%llu,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%d,%d,%lg%n", &r.index,
                             &r.point, &r.sample, &seed, &r.pressure, &r.roughness, &r.modulus, &r.friction_force,
                             &r.limiting_displacement, &r.coefficient, &r.shear_strength, &r.real_area,
-                            &r.area_fraction, &r.seconds, &used);
+                            &r.area_fraction, &fs_valid, &dl_valid, &r.seconds, &used);
   r.seed = seed;
-  return n == 14 && static_cast<std::size_t>(used) == line.size();
+  r.friction_force_valid = fs_valid == 1;
+  r.limiting_displacement_valid = dl_valid == 1;
+  const bool flag = (fs_valid == 0 || fs_valid == 1) && (dl_valid == 0 || dl_valid == 1);
+  return n == 16 && flag && static_cast<std::size_t>(used) == line.size();
 }
 
 // Complete rows and whether the last line was torn.
@@ -63,7 +67,8 @@ std::vector<SweepRow> read_rows(const std::string& path, bool& torn_tail) {
       break;
     }
     throw InputError("sweep results '" + path + "' line " + std::to_string(line_no), NAN,
-                     "a row of 14 comma-separated numbers under the header");
+                     "a row of the 16 comma-separated columns of the header (a file written before the "
+                     "validity columns must be run again)");
   }
   return rows;
 }

@@ -49,7 +49,15 @@ ContactResult empty_result(ContactModelKind kind, const HeightMap& m, const Cont
   return r;
 }
 
-void finish(ContactResult& r) {
+// The spots' areas when they slide, Σ multiplicity · π a(t_s)² (contact_validity.hpp).
+double sliding_area(const MultiAsperityFriction& f) {
+  double area = 0.0;
+  for (const auto& s : f.spots) area += s.multiplicity * std::numbers::pi * s.contact_radius * s.contact_radius;
+  return area;
+}
+
+void finish(ContactResult& r, double largest_spot_area, bool past_load_maximum = false) {
+  r.validity = assess_validity({r.nominal_area, sliding_area(r.friction), largest_spot_area, past_load_maximum});
   r.area_fraction = r.real_area / r.nominal_area;
   r.mean_pressure = r.real_area > 0.0 ? r.total_load / r.real_area : 0.0;
   for (double v : {r.real_area, r.area_fraction, r.mean_pressure, r.peak_pressure, r.friction.static_friction_force,
@@ -118,7 +126,9 @@ ContactResult solve_statistical(const HeightMap& m, const ContactInputs& in) {
   r.real_area = c.real_area;
   r.separation = c.separation + st.mean_height;  // from the mean summit height to the mean plane
   r.summit_radius = st.radius, r.summit_density = st.density, r.summit_sigma = st.sigma;
-  finish(r);
+  double largest = 0.0;
+  for (const auto& s : r.spots) largest = std::max(largest, s.contact_area);
+  finish(r, largest);
   return r;
 }
 
@@ -145,7 +155,9 @@ ContactResult solve_deterministic(const HeightMap& m, const ContactInputs& in) {
     r.pressure_field = hertz_pressure_map(m, c, in.spots.periodic);
     r.spot_map = spot_map(m, c.labels);
   }
-  finish(r);
+  double largest = 0.0;
+  for (const auto& e : c.asperities) largest = std::max(largest, e.overlap_area);
+  finish(r, largest, c.passed_load_maximum);
   return r;
 }
 
@@ -170,7 +182,9 @@ ContactResult solve_bem(const HeightMap& m, const ContactInputs& in) {
     r.spot_map = spot_map(m, b.spots.labels);
     r.pressure_field = std::move(b.pressure);
   }
-  finish(r);
+  double largest = 0.0;
+  for (const auto& s : r.spots) largest = std::max(largest, s.contact_area);
+  finish(r, largest);
   return r;
 }
 

@@ -33,6 +33,47 @@ nlohmann::json law_json(const PowerLawFitResult& f) {
           {"max_relative_error", f.max_relative_error}, {"points", f.points}, {"excluded", f.excluded}};
 }
 
+// Rows outside the contact model's validity (sweep_results.hpp) are refused unless the user says
+// what to do with them: --drop-invalid fits the valid rows only (each quantity its own), and
+// --include-invalid fits every row.
+enum class InvalidRows { refuse, drop, include };
+
+InvalidRows invalid_rows_policy(const Arguments& a) {
+  if (a.flag("drop-invalid") && a.flag("include-invalid"))
+    throw UsageError("give at most one of --drop-invalid and --include-invalid");
+  return a.flag("drop-invalid") ? InvalidRows::drop : a.flag("include-invalid") ? InvalidRows::include : InvalidRows::refuse;
+}
+
+bool valid_for(const SweepRow& r, FittedQuantity q) {
+  return q == FittedQuantity::limiting_displacement ? r.limiting_displacement_valid : r.friction_force_valid;
+}
+
+bool valid_row(const SweepRow& r) { return r.friction_force_valid && r.limiting_displacement_valid; }
+
+void refuse_invalid_rows(const std::vector<SweepRow>& rows) {
+  std::size_t fs = 0, dl = 0, invalid = 0;
+  const SweepRow* first = nullptr;
+  for (const auto& r : rows) {
+    fs += r.friction_force_valid ? 0 : 1, dl += r.limiting_displacement_valid ? 0 : 1;
+    if (!valid_row(r)) ++invalid, first = first ? first : &r;
+  }
+  if (!first) return;
+  throw UsageError(std::to_string(invalid) + " of " + std::to_string(rows.size()) +
+                   " sweep rows lie outside the contact model's validity (F_s: " + std::to_string(fs) +
+                   ", delta_l: " + std::to_string(dl) + "; the first at p_n = " + format_number(first->pressure) +
+                   " Pa, R_a = " + format_number(first->roughness) + " m, E = " + format_number(first->modulus) +
+                   " Pa; docs/theory/full-contact.md). Give --drop-invalid to fit the valid rows only, or "
+                   "--include-invalid to fit them all");
+}
+
+std::vector<SweepRow> rows_for(const std::vector<SweepRow>& rows, FittedQuantity q, InvalidRows policy) {
+  if (policy != InvalidRows::drop) return rows;
+  std::vector<SweepRow> out;
+  for (const auto& r : rows)
+    if (valid_for(r, q)) out.push_back(r);
+  return out;
+}
+
 double median_of(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -49,16 +90,16 @@ void add_fit(Report& out, const std::string& key, const PowerLawFitResult& f, co
 }
 
 // The thesis's two-variable forms: (p_n, R_a) at one E, (p_n, E) at one R_a (default: the medians).
-void add_two_variable_forms(Report& out, const std::vector<SweepRow>& rows, const Arguments& a) {
+void add_two_variable_forms(Report& out, const std::vector<SweepRow>& rows, const Arguments& a, InvalidRows policy) {
   std::vector<double> e, ra;
   for (const auto& r : rows) e.push_back(r.modulus), ra.push_back(r.roughness);
   const double e_ref = a.has("E-ref") ? a.number("E-ref") : median_of(e);
   const double ra_ref = a.has("Ra-ref") ? a.number("Ra-ref") : median_of(ra);
   out.add("E_ref", e_ref, "Pa", "E of the (p_n, R_a) forms");
   out.add("Ra_ref", ra_ref, "m", "R_a of the (p_n, E) forms");
-  const auto at_e = rows_at(rows, 2, e_ref);
-  const auto at_ra = rows_at(rows, 1, ra_ref);
   for (const auto q : {FittedQuantity::friction_force, FittedQuantity::limiting_displacement}) {
+    const auto at_e = rows_at(rows_for(rows, q, policy), 2, e_ref);
+    const auto at_ra = rows_at(rows_for(rows, q, policy), 1, ra_ref);
     try {
       add_fit(out, name_of(q) + "_pRa", fit_power_law(at_e, q, {true, true, false}), name_of(q) + "(p_n, R_a), eq. 7.1-7.2 form");
     } catch (const friction_law::InputError&) {
@@ -102,8 +143,15 @@ void write_law_file(const Arguments& a, const std::vector<SweepRow>& rows, const
 
 Report compute(const Arguments& a) {
   const auto rows = read_all_results(a.text("results"));
+  const InvalidRows policy = invalid_rows_policy(a);
+  if (policy == InvalidRows::refuse) refuse_invalid_rows(rows);
   Report out;
   out.add("rows", static_cast<double>(rows.size()), "", "sweep rows read");
+  const auto valid = static_cast<double>(std::count_if(rows.begin(), rows.end(), valid_row));
+  out.add("valid_rows", valid, "", "rows within the contact model's validity for both F_s and delta_l");
+  if (valid < static_cast<double>(rows.size()))
+    out.add_warning(std::to_string(rows.size() - static_cast<std::size_t>(valid)) + " rows outside the model's validity " +
+                    (policy == InvalidRows::drop ? "left out" : "fitted (--include-invalid)"));
   std::array<bool, 3> varies{};
   for (const auto& r : rows) {
     varies[0] = varies[0] || r.pressure != rows.front().pressure;
@@ -111,11 +159,17 @@ Report compute(const Arguments& a) {
     varies[2] = varies[2] || r.modulus != rows.front().modulus;
   }
   for (const auto q : {FittedQuantity::friction_force, FittedQuantity::limiting_displacement, FittedQuantity::shear_strength})
-    add_fit(out, name_of(q), fit_power_law(rows, q, varies), name_of(q) + " = C p_n^a R_a^b E^c over the whole box");
-  add_two_variable_forms(out, rows, a);
+    add_fit(out, name_of(q), fit_power_law(rows_for(rows, q, policy), q, varies),
+            name_of(q) + " = C p_n^a R_a^b E^c over the whole box");
+  add_two_variable_forms(out, rows, a, policy);
   if (a.has("output")) {
-    write_law_file(a, rows, fit_power_law(rows, FittedQuantity::shear_strength, varies),
-                   fit_power_law(rows, FittedQuantity::limiting_displacement, varies));
+    // The law's validity box spans the rows valid for both quantities (all rows with --include-invalid).
+    std::vector<SweepRow> box_rows;
+    for (const auto& r : rows)
+      if (policy != InvalidRows::drop || valid_row(r)) box_rows.push_back(r);
+    if (box_rows.empty()) throw UsageError("no sweep row is valid for both F_s and delta_l: no law file written");
+    write_law_file(a, box_rows, fit_power_law(rows_for(rows, FittedQuantity::shear_strength, policy), FittedQuantity::shear_strength, varies),
+                   fit_power_law(rows_for(rows, FittedQuantity::limiting_displacement, policy), FittedQuantity::limiting_displacement, varies));
     out.add("law_file", a.text("output"), "power-law law file written (docs/law-file.md)");
   }
   return out;
@@ -130,6 +184,8 @@ int run_fit(std::span<const std::string> args) {
   a.add_text("output", "write the whole-box tau_s and delta_l fits as a power-law law file (JSON)");
   a.add_text("name", "name recorded in the law file", "fitted");
   a.add_text("source", "where the sweep came from (configuration, model), recorded in the law file's provenance");
+  a.add_flag("drop-invalid", "fit only the rows within the contact model's validity (F_s and delta_l each their own)");
+  a.add_flag("include-invalid", "fit every row, also those outside the contact model's validity");
   a.add_number("E-ref", "Pa", "grid value of E for the (p_n, R_a) forms [default: median]", NumberRange::positive());
   a.add_number("Ra-ref", "m", "grid value of R_a for the (p_n, E) forms [default: median]", NumberRange::positive());
   return execute(a, args, compute);

@@ -81,6 +81,18 @@ void write_fields(const Arguments& a, ContactResult& r, Report& out) {
   write("write-spots", r.spot_map, "spot_index_plus_one", "1");
 }
 
+// The validity field: booleans in the table, the whole record in the JSON (contact_validity.hpp).
+void add_validity(Report& out, const ContactValidity& v) {
+  out.add("valid_F_s", v.friction_force, "F_s, mu_s within the model's assumptions (docs/theory/full-contact.md)");
+  out.add("valid_delta_l", v.limiting_displacement, "delta_l within the model's assumptions");
+  out.add_series("validity",
+                 {{"valid", v.valid()}, {"F_s", v.friction_force}, {"delta_l", v.limiting_displacement},
+                  {"sliding_area_fraction", v.sliding_area_fraction},
+                  {"largest_spot_fraction", v.largest_spot_fraction}, {"limits", v.limits}},
+                 "whether the result lies within the contact model's assumptions, and which it left");
+  for (const auto& limit : v.limits) out.add_warning("outside the model's validity: " + limit);
+}
+
 void add_result(Report& out, const ContactResult& r) {
   const auto& f = r.friction;
   out.add("n_spots", r.n_spots, "-", "contact spots (statistical: expected summits in contact, eq. 5.1)");
@@ -146,6 +158,7 @@ Report compute_surface_contact(const Arguments& a) {
   out.add("model", std::string(contact_model_name(r.model)), "contact model on the height map");
   out.add("surface", a.text("surface"), "height map");
   add_result(out, r);
+  add_validity(out, r.validity);
   out.add("solve_time", seconds, "s", "wall time of the solve");
   for (const auto& w : r.warnings) out.add_warning(w);
   write_fields(a, r, out);

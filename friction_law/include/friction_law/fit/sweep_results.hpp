@@ -24,6 +24,10 @@ struct SweepRow {
   double real_area;      // A_r [m²]
   double area_fraction;  // A_r / A_n
   double seconds;        // wall time of the task
+  // Whether the contact model's assumptions hold for F_s (and μ_s, τ_s) and for δ_l
+  // (model/contact_validity.hpp); fit leaves invalid rows out only when told.
+  bool friction_force_valid = true;
+  bool limiting_displacement_valid = true;
 };
 
 extern const char* const sweep_csv_header;

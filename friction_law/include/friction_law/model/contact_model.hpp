@@ -11,6 +11,7 @@
 // deterministic_friction.hpp), so the models differ only in how they describe the contact, as in
 // the comparisons of Fig. 5.16–5.24.
 #include "friction_law/model/contact_spots.hpp"
+#include "friction_law/model/contact_validity.hpp"
 #include "friction_law/model/deterministic_friction.hpp"
 #include "friction_law/model/height_map.hpp"
 
@@ -73,6 +74,7 @@ struct ContactResult {
   std::optional<HeightMap> pressure_field;  // keep_fields: pressure [Pa] stored as "heights"
   std::optional<HeightMap> spot_map;        // keep_fields: spot index + 1 per cell, 0 outside
   std::vector<std::string> warnings;       // results outside a model's range, in words
+  ContactValidity validity;                // whether F_s and δ_l lie within the model's assumptions
   // The statistical model's summit parameters of the map.
   double summit_radius = 0.0, summit_density = 0.0, summit_sigma = 0.0;
 };
