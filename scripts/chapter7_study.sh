@@ -19,6 +19,11 @@ figure_model=deterministic
 
 for model in $models; do
   progress "sweep, $model model -> $data/results_$model.csv"
+  # Results written before the validity columns cannot be resumed: this script made them, so it
+  # runs them again.
+  if [[ -s "$data/results_$model.csv" ]] && ! head -1 "$data/results_$model.csv" | grep -q ',F_s_valid,'; then
+    rm -f "$data/results_$model.csv"
+  fi
   "$exe" sweep --config "$config" --model "$model" --results "$data/results_$model.csv" --quiet >/dev/null
   # --include-invalid: the Table 7.1 fits keep every row (rows past a model's validity are counted
   # in valid_rows of the fit JSON; docs/theory/full-contact.md).
