@@ -98,6 +98,31 @@ TEST(FullContact, BemFrictionIsContinuousAndFollowsTheTrendsTo1e8Pa) {
   }
 }
 
+// A creeping (SLS) bulk: the spots would grow beyond A_n by t_s; they share it instead, and F_s
+// stays valid, continuous and rising up to full contact, where τ_s → c η2 / (2h) again.
+TEST(FullContact, CreepingSpotsShareTheNominalAreaInFullContact) {
+  const HeightMap m = forming_surface();
+  const double area = m.length_x() * m.length_y();
+  double previous = 0.0;
+  bool capped = false;
+  for (double p : {1e6, 3e6, 1e7, 3e7, 1e8}) {
+    ContactInputs in = elastic_at_pressure(m, p);
+    in.friction.material = ViscoelasticMaterial::standard_linear_solid(9e6, 1e8, 1e9);  // Table 7.1, E = 13.5 MPa
+    const ContactResult r = solve_contact(ContactModelKind::bem, m, in);
+    EXPECT_TRUE(r.validity.friction_force) << p;
+    EXPECT_LE(r.validity.sliding_area_fraction, 1.0) << p;
+    EXPECT_GT(r.friction.static_friction_force, previous) << p;
+    previous = r.friction.static_friction_force;
+    capped = capped || r.validity.creep_area_cap < 1.0;
+    if (p == 1e8) {
+      const double limit = in.friction.displacement_rate * in.friction.layer.viscosity / (2.0 * in.friction.layer.thickness);
+      EXPECT_NEAR(r.friction.static_friction_force / area / limit, 1.0, 2e-3);
+      EXPECT_LT(r.validity.creep_area_cap, 1.0);
+    }
+  }
+  EXPECT_TRUE(capped);
+}
+
 // δ_l is fenced once a spot spans a fifth of the map, and only then.
 TEST(FullContact, BemLimitingDisplacementIsFencedWhenASpotSpansTheMap) {
   const HeightMap m = forming_surface();

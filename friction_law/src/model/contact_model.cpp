@@ -56,8 +56,27 @@ double sliding_area(const MultiAsperityFriction& f) {
   return area;
 }
 
+// Full contact (docs/theory/full-contact.md): each spot creeps from a(t) to a(t_s) on its own, but
+// the spots together cannot cover more than A_n. When A_r(t) fits in A_n and their creep would
+// overfill it, they share A_n in proportion, which scales every spot's F_s ≈ τ∞ π a(t_s)² by
+// A_n / Σ π a(t_s)² (continuous at the onset, factor 1). Returns the factor.
+double cap_creep_growth(ContactResult& r) {
+  const double grown = sliding_area(r.friction);
+  if (!(grown > r.nominal_area) || r.real_area > r.nominal_area) return 1.0;
+  const double k = r.nominal_area / grown;
+  auto& f = r.friction;
+  f.static_friction_force *= k, f.static_friction_coefficient *= k, f.peak_tangential_load *= k;
+  for (auto& p : f.curve) p.stick_force *= k, p.slip_force *= k;
+  for (auto& s : f.spots) s.static_friction_force *= k, s.friction_coefficient *= k;
+  for (auto& s : r.spots) s.friction.static_friction_force *= k, s.friction.friction_coefficient *= k;
+  return k;
+}
+
 void finish(ContactResult& r, double largest_spot_area, bool past_load_maximum = false) {
-  r.validity = assess_validity({r.nominal_area, sliding_area(r.friction), largest_spot_area, past_load_maximum});
+  const double cap = cap_creep_growth(r);
+  const double at_sliding = cap < 1.0 ? r.nominal_area : sliding_area(r.friction);
+  r.validity = assess_validity({r.nominal_area, at_sliding, largest_spot_area, past_load_maximum});
+  r.validity.creep_area_cap = cap;
   r.area_fraction = r.real_area / r.nominal_area;
   r.mean_pressure = r.real_area > 0.0 ? r.total_load / r.real_area : 0.0;
   for (double v : {r.real_area, r.area_fraction, r.mean_pressure, r.peak_pressure, r.friction.static_friction_force,

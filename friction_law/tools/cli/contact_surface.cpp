@@ -88,7 +88,8 @@ void add_validity(Report& out, const ContactValidity& v) {
   out.add_series("validity",
                  {{"valid", v.valid()}, {"F_s", v.friction_force}, {"delta_l", v.limiting_displacement},
                   {"sliding_area_fraction", v.sliding_area_fraction},
-                  {"largest_spot_fraction", v.largest_spot_fraction}, {"limits", v.limits}},
+                  {"largest_spot_fraction", v.largest_spot_fraction}, {"creep_area_cap", v.creep_area_cap},
+                  {"limits", v.limits}},
                  "whether the result lies within the contact model's assumptions, and which it left");
   for (const auto& limit : v.limits) out.add_warning("outside the model's validity: " + limit);
 }
