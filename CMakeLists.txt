@@ -25,6 +25,8 @@ target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic
   # (GCC bug 105329, fixed in GCC 13); nothing in this project's code can address it.
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -34,6 +36,8 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_subdirectory(friction_law)
 add_subdirectory(fe_demo)
+include(cmake/StaticFrictionInstall.cmake)
+include(cmake/StaticFrictionPackaging.cmake)
 
 if(STATIC_FRICTION_TESTS)
   enable_testing()

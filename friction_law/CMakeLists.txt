@@ -7,9 +7,15 @@ target_link_libraries(friction_law_model
   PRIVATE GSL::gsl PkgConfig::FFTW3 project_warnings)
 set_target_properties(friction_law_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# friction-law: the command-line tool, one source file per subcommand.
+# static-friction: the command-line tool, one source file per subcommand. The target keeps the
+# name friction-law, and build/bin/friction-law stays as a link to the executable, because scripts,
+# tests and docs written before the product name call it so.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(friction-law tools/friction-law.cpp ${CLI_SOURCES})
+set_target_properties(friction-law PROPERTIES OUTPUT_NAME static-friction)
+add_custom_command(TARGET friction-law POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink static-friction $<TARGET_FILE_DIR:friction-law>/friction-law
+  VERBATIM)
 target_include_directories(friction-law PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(friction-law PRIVATE friction_law_model nlohmann_json::nlohmann_json project_warnings)
 
@@ -25,9 +31,13 @@ target_link_libraries(friction-law PRIVATE friction_law_fit)
 # so that the plugin of issue 6 can carry it into a solver with nothing else.
 file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/*.cpp)
 add_library(friction_law_runtime STATIC ${RUNTIME_SOURCES})
-target_include_directories(friction_law_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(friction_law_runtime PRIVATE nlohmann_json::nlohmann_json project_warnings)
-set_target_properties(friction_law_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(friction_law_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# Build-only links (header-only JSON, warning flags): an installed runtime needs neither.
+target_link_libraries(friction_law_runtime PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  $<BUILD_INTERFACE:project_warnings>)
+set_target_properties(friction_law_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON
+  OUTPUT_NAME static_friction_runtime EXPORT_NAME runtime)
+add_library(static_friction::runtime ALIAS friction_law_runtime)
 target_link_libraries(friction-law PRIVATE friction_law_runtime)
 # The shipped law files (friction_law/laws/*.json), for tests and the CLI.
 set(FRICTION_LAW_LAWS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/laws CACHE INTERNAL "shipped law files")
@@ -35,13 +45,13 @@ set(FRICTION_LAW_LAWS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/laws CACHE INTERNAL "shipp
 # The dependency rule, checked at configure time: the runtime links nothing from the model side.
 get_target_property(_runtime_links friction_law_runtime LINK_LIBRARIES)
 foreach(_forbidden friction_law_model Eigen3::Eigen GSL::gsl)
-  if(_forbidden IN_LIST _runtime_links)
+  if("${_runtime_links}" MATCHES "${_forbidden}")
     message(FATAL_ERROR "friction_law_runtime must not link ${_forbidden} (the runtime that FE codes link uses the standard library and header-only code only)")
   endif()
 endforeach()
 
 
-# static_friction_plugin: libstatic_friction.so, the one library a solver loads (docs/plugin-guide.md):
+# static_friction_plugin (static_friction::static_friction): libstatic_friction.so, the one library a solver loads (docs/plugin-guide.md):
 # the runtime (compiled again here with hidden visibility), the C API and the Abaqus entry points.
 # Only the symbols of interfaces/static_friction.map are exported; it needs libc, libm, libstdc++
 # (and libgcc_s, the unwinder libstdc++ itself requires).
@@ -52,12 +62,15 @@ file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/friction_law/friction_law.h _ab
   REGEX "^#define FRICTION_LAW_ABI_VERSION [0-9]+$")
 string(REGEX REPLACE "^#define FRICTION_LAW_ABI_VERSION " "" FRICTION_LAW_ABI_VERSION "${_abi_line}")
 add_library(static_friction_plugin SHARED ${RUNTIME_SOURCES} ${PLUGIN_SOURCES})
-target_include_directories(static_friction_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(static_friction::static_friction ALIAS static_friction_plugin)
+target_include_directories(static_friction_plugin PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(static_friction_plugin PRIVATE FRICTION_LAW_BUILDING_PLUGIN)
 target_link_libraries(static_friction_plugin PRIVATE nlohmann_json::nlohmann_json project_warnings)
 set(STATIC_FRICTION_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/interfaces/static_friction.map CACHE INTERNAL "")
 set_target_properties(static_friction_plugin PROPERTIES
   OUTPUT_NAME static_friction
+  EXPORT_NAME static_friction
+  VERSION ${FRICTION_LAW_ABI_VERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
   SOVERSION ${FRICTION_LAW_ABI_VERSION}
   C_VISIBILITY_PRESET hidden
   CXX_VISIBILITY_PRESET hidden

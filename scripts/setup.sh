@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gfortran valgrind
   gnuplot-nox fonts-dejavu-core python3
+  python3-numpy python3-matplotlib python3-venv python3-setuptools python3-wheel  # Python bindings
+  file  # CPack's Debian generator finds the binaries for dpkg-shlibdeps with it
   openmpi-bin
   libdeal.ii-dev libsuitesparse-dev gmsh
   libopenblas0-serial  # optimised BLAS under UMFPACK: the demo's factorisation 0.13 -> 0.09 s

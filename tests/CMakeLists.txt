@@ -23,7 +23,7 @@ target_compile_definitions(cli_tests PRIVATE
   SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(cli_tests friction-law)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # The runtime on its own: runtime_tests links friction_law_runtime and nothing from the model
 # side, so a model dependency sneaking into the runtime fails to link here.
@@ -33,7 +33,7 @@ target_link_libraries(runtime_tests PRIVATE friction_law_runtime nlohmann_json::
 target_compile_definitions(runtime_tests PRIVATE
   LAWS_DIR="${FRICTION_LAW_LAWS_DIR}"
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
 target_compile_definitions(cli_tests PRIVATE LAWS_DIR="${FRICTION_LAW_LAWS_DIR}")
 
 # No runtime file may include a model header (the include path would allow it at compile time).
@@ -94,3 +94,7 @@ add_test(NAME FeVerification.MissedToleranceFails
           ${CMAKE_CURRENT_BINARY_DIR}/fe_verification)
 set_tests_properties(FeVerification.MissedToleranceFails PROPERTIES LABELS fe TIMEOUT 120
   FIXTURES_REQUIRED "${FE_VERIFICATION_FIXTURES}")
+
+# The installed tree as a downstream user gets it: find_package, pkg-config, an Abaqus-style
+# Fortran user library and the Python bindings, all against a temporary prefix (ctest -L install).
+add_subdirectory(install)

@@ -1,5 +1,7 @@
 # libstatic_friction.so as a solver sees it (docs/plugin-guide.md): the C example, the C API
 # tests, the exported symbols and dependencies, and the Fortran callers of the Abaqus entry points.
+# All of them carry the label `plugin` (ctest -L plugin).
+set_property(DIRECTORY PROPERTY LABELS plugin)
 
 # The C example of the plugin guide, built as C11 against the shared library only.
 add_executable(plugin_example example.c)
