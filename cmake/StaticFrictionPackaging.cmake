@@ -26,13 +26,15 @@ set(CPACK_DEBIAN_MAIN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_CLI_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_CLI_PACKAGE_DEPENDS "static-friction (= ${PROJECT_VERSION})")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# A shlibs file for packages built against the library, and the ldconfig trigger.
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_COMPONENT_GROUP_MAIN_DESCRIPTION
   "The plugin libstatic_friction.so (C API, Abaqus FRIC, FRIC_COEF and VFRICTION), headers,\n CMake and pkg-config files, law files, Python bindings and docs.")
 set(CPACK_COMPONENT_GROUP_CLI_DESCRIPTION
   "The static-friction command-line tool: contact models, sweeps, fits and law evaluation.")
-# Debian keeps a package's docs in /usr/share/doc/<package>, with the licence as `copyright`.
-set(CPACK_PRE_BUILD_SCRIPTS ${CMAKE_CURRENT_LIST_DIR}/DebianDocs.cmake)
+# Docs in /usr/share/doc/<package> with the licence as `copyright`; the .pc file with prefix /usr.
+set(CPACK_PRE_BUILD_SCRIPTS ${CMAKE_CURRENT_LIST_DIR}/DebianLayout.cmake)
 set(CPACK_STATIC_FRICTION_DOCDIR ${CMAKE_INSTALL_DOCDIR})
 set(CPACK_STATIC_FRICTION_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 include(CPack)

@@ -3,9 +3,23 @@ C     against the installed plugin:
 C       gfortran -shared -fPIC user.f -L<prefix>/lib -lstatic_friction
 C     It defines no FRIC itself: SITEFR calls FRIC of libstatic_friction
 C     twice from a virgin state (NFDIR = 1), a stick increment DGSTK and
-C     a slip increment DGSLP at pressure P, PROPS = (R_a, E, clamp),
-C     and returns the stick stiffness DDTDDG and the slip traction TAU.
+C     a slip increment DGSLP at pressure P, PROPS = (R_a, E, clamp), and
+C     returns the stick stiffness DDTDDG and the slip traction TAU.
       SUBROUTINE SITEFR(P, RA, EM, DGSTK, DGSLP, STIFF, TSLIP, NLM)
+      IMPLICIT REAL*8(A-H,O-Z)
+      DIMENSION PROPS(3)
+      PROPS(1) = RA
+      PROPS(2) = EM
+      PROPS(3) = 0.0D0
+      CALL ONEFR(P, DGSTK, PROPS, LM1, TSTICK, STIFF)
+      CALL ONEFR(P, DGSLP, PROPS, LM2, TSLIP, SSLIP)
+      NLM = LM1 + LM2
+      RETURN
+      END
+C
+C     One FRIC call with the argument list of Abaqus/Standard, from a
+C     virgin state: LM = 0 on success, -1 if FRIC asked for a cut-back.
+      SUBROUTINE ONEFR(PRESS, DG, PROPS, LM, T, STIFF)
       IMPLICIT REAL*8(A-H,O-Z)
       CHARACTER*80 CINAME, SLNAME, MSNAME
       DIMENSION TAU(1), DDTDDG(1), DDTDDP(1), DSLIP(1), DDTDDT(1)
@@ -15,45 +29,10 @@ C     and returns the stick stiffness DDTDDG and the slip traction TAU.
       CINAME = 'SITE-RUBBER-METAL'
       SLNAME = 'PAD'
       MSNAME = 'BLANK'
-      PROPS(1) = RA
-      PROPS(2) = EM
-      PROPS(3) = 0.0D0
-      CALL VIRGIN(STATEV)
-      DGAM(1) = DGSTK
-      CALL ONEFR(LM1, TAU, DDTDDG, DDTDDP, DSLIP, DDTDDT, STATEV, DGAM,
-     1           TAULM, P, SLIP, TIME, CINAME, SLNAME, MSNAME, COORDS,
-     2           RCOORD, DROT, TEMP, PREDEF, PROPS)
-      STIFF = DDTDDG(1)
-      CALL VIRGIN(STATEV)
-      DGAM(1) = DGSLP
-      CALL ONEFR(LM2, TAU, DDTDDG, DDTDDP, DSLIP, DDTDDT, STATEV, DGAM,
-     1           TAULM, P, SLIP, TIME, CINAME, SLNAME, MSNAME, COORDS,
-     2           RCOORD, DROT, TEMP, PREDEF, PROPS)
-      TSLIP = TAU(1)
-      NLM = LM1 + LM2
-      RETURN
-      END
-C
-      SUBROUTINE VIRGIN(STATEV)
-      IMPLICIT REAL*8(A-H,O-Z)
-      DIMENSION STATEV(4)
       DO 10 I = 1, 4
          STATEV(I) = 0.0D0
    10 CONTINUE
-      RETURN
-      END
-C
-C     One FRIC call with the argument list of Abaqus/Standard.
-      SUBROUTINE ONEFR(LM, TAU, DDTDDG, DDTDDP, DSLIP, DDTDDT, STATEV,
-     1                 DGAM, TAULM, PRESS, SLIP, TIME, CINAME, SLNAME,
-     2                 MSNAME, COORDS, RCOORD, DROT, TEMP, PREDEF,
-     3                 PROPS)
-      IMPLICIT REAL*8(A-H,O-Z)
-      CHARACTER*80 CINAME, SLNAME, MSNAME
-      DIMENSION TAU(1), DDTDDG(1), DDTDDP(1), DSLIP(1), DDTDDT(1)
-      DIMENSION STATEV(4), DGAM(1), TAULM(1), SLIP(1), TIME(2)
-      DIMENSION COORDS(3), RCOORD(3), DROT(2,2), TEMP(2), PREDEF(2,1)
-      DIMENSION PROPS(3)
+      DGAM(1) = DG
       LM = 0
       PNEWDT = 1.0D0
       SED = 0.0D0
@@ -68,5 +47,7 @@ C     One FRIC call with the argument list of Abaqus/Standard.
      3          1, 1, 1, COORDS, RCOORD, DROT, TEMP, PREDEF, 1, 3, 1, 4,
      4          CHRLNG, PROPS, 3)
       IF (PNEWDT .LT. 1.0D0) LM = -1
+      T = TAU(1)
+      STIFF = DDTDDG(1)
       RETURN
       END
