@@ -125,6 +125,13 @@ def consumer_cmake(prefix, work, cxx):
     run(["cmake", "-S", os.path.join(HERE, "cxx_consumer"), "-B", work, f"-DCMAKE_PREFIX_PATH={prefix}",
          f"-DCMAKE_CXX_COMPILER={cxx}", "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF", "-DCMAKE_BUILD_TYPE=Release"])
     run(["cmake", "--build", work])
+    refused = subprocess.run(["cmake", "-S", os.path.join(HERE, "cxx_consumer"), "-B", work + ".v1",
+                              f"-DCMAKE_PREFIX_PATH={prefix}", "-DREQUIRED_VERSION=1.0",
+                              "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF"], capture_output=True, text=True)
+    if refused.returncode == 0 or "compatible with requested version" not in refused.stderr:
+        fail("find_package(static_friction 1.0) must be refused by version 0.1 (SameMajorVersion)\n" + refused.stderr)
+    shutil.rmtree(work + ".v1", ignore_errors=True)
+    print("find_package(static_friction 1.0) refused: SameMajorVersion")
     for exe in ("capi_consumer", "runtime_consumer"):
         compare_with_cli(prefix, run([os.path.join(work, exe), LAW, repr(R_A), repr(E), *map(repr, PRESSURES)]),
                          f"find_package {exe}")

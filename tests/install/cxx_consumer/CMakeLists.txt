@@ -5,7 +5,9 @@ project(static_friction_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(static_friction 0.1 CONFIG REQUIRED)
+# The version asked for; the downstream test also asks for 1.0, which SameMajorVersion must refuse.
+set(REQUIRED_VERSION 0.1 CACHE STRING "static_friction version to ask find_package for")
+find_package(static_friction ${REQUIRED_VERSION} CONFIG REQUIRED)
 
 add_executable(capi_consumer capi_consumer.cpp)
 target_link_libraries(capi_consumer PRIVATE static_friction::static_friction)
