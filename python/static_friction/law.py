@@ -64,12 +64,13 @@ class Law:
         if status != 0:
             raise FrictionLawError(status, error.value.decode(errors="replace"))
         self._handle = handle
+        self._free = _capi.lib.friction_law_free  # kept, so that freeing works at interpreter exit
         self.counters = _capi.Counters()
 
     def __del__(self):
         handle = getattr(self, "_handle", None)
         if handle:
-            _capi.lib.friction_law_free(handle)
+            self._free(handle)
             self._handle = None
 
     @property
