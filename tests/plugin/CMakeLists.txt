@@ -1,7 +1,6 @@
 # libstatic_friction.so as a solver sees it (docs/plugin-guide.md): the C example, the C API
 # tests, the exported symbols and dependencies, and the Fortran callers of the Abaqus entry points.
-# All of them carry the label `plugin` (ctest -L plugin).
-set_property(DIRECTORY PROPERTY LABELS plugin)
+# All of them carry the label `plugin` (ctest -L plugin; set at the end of this file).
 
 # The C example of the plugin guide, built as C11 against the shared library only.
 add_executable(plugin_example example.c)
@@ -15,7 +14,7 @@ target_link_libraries(plugin_capi_tests PRIVATE static_friction_plugin friction_
   GTest::gtest_main Threads::Threads project_warnings)
 target_compile_definitions(plugin_capi_tests PRIVATE
   LAWS_DIR="${FRICTION_LAW_LAWS_DIR}" TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(plugin_capi_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(plugin_capi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
 
 # nm -D lists exactly exported_symbols.txt; the NEEDED entries are libc, libm, libstdc++, libgcc_s.
 add_test(NAME plugin_exported_symbols_and_dependencies
@@ -71,3 +70,6 @@ else()
     COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Fortran compiler, the FRIC/FRIC_COEF/VFRICTION callers are not built")
   set_tests_properties(plugin_fortran_callers PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
+get_property(plugin_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${plugin_tests} APPEND PROPERTY LABELS plugin)
