@@ -51,7 +51,8 @@ foreach(_forbidden friction_law_model Eigen3::Eigen GSL::gsl)
 endforeach()
 
 
-# static_friction_plugin (static_friction::static_friction): libstatic_friction.so, the one library a solver loads (docs/plugin-guide.md):
+# static_friction_plugin, known outside as static_friction::static_friction (the alias here and
+# the exported name): libstatic_friction.so, the one library a solver loads (docs/plugin-guide.md):
 # the runtime (compiled again here with hidden visibility), the C API and the Abaqus entry points.
 # Only the symbols of interfaces/static_friction.map are exported; it needs libc, libm, libstdc++
 # (and libgcc_s, the unwinder libstdc++ itself requires).
