@@ -24,6 +24,11 @@ target_link_libraries(friction-law PRIVATE friction_law_fit)
 # Standard library and header-only JSON only: it must never depend on the model side,
 # so that the plugin of issue 6 can carry it into a solver with nothing else.
 file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/*.cpp)
+# The SIMD batch kernels: selects may compute both sides (no trapping math), and no fused
+# multiply-add, so that every target clone rounds alike (law_batch.cpp). No -march: the clones
+# are chosen at load time, and the library runs on any x86-64.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/law_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 add_library(friction_law_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(friction_law_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(friction_law_runtime PRIVATE nlohmann_json::nlohmann_json project_warnings)

@@ -20,7 +20,11 @@
 // nFricDir, nProps, props, fStickForce, fNormal, areaCont.
 #include "abaqus_common.hpp"
 
+#include "friction_law/abaqus_vfriction.h"  // the definition below must match this declaration
+
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 
 extern "C" FRICTION_LAW_API void vfriction_(
     double* ftangential, double* /*state*/, const int* nblock, const int* /*nblockanal*/,
@@ -42,24 +46,40 @@ extern "C" FRICTION_LAW_API void vfriction_(
   const bool props_ok = friction_law::abaqus::read_props(props, *nprops, contact, "VFRICTION");
   const friction_law_law* law = props_ok ? friction_law::abaqus::process_law() : nullptr;
   if (props_ok && law == nullptr) friction_law::abaqus::report("VFRICTION", "no law loaded (FRICTION_LAW_FILE or ./friction_law.json)");
-  for (std::size_t k = 0; k < static_cast<std::size_t>(nb); ++k) {
-    double force = 0.0;
-    const double fn = fnormal[k], area = areacont[k];
-    if (law != nullptr && fn > 0.0 && area > 0.0) {
-      friction_law_evaluation e;
-      const int status = friction_law_evaluate(law, fn / area, contact.R_a, contact.E, contact.policy, &e, nullptr);
-      if (status >= 0) {
-        const double limit = e.tau_s * area, stick = fstickforce[k];
-        force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
-        if (!(force >= 0.0)) force = 0.0;
-      } else {
-        friction_law::abaqus::report("VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
-                                                      ? "a point outside the law's validity box (policy 2 = error) got zero friction"
-                                                      : "a point with an invalid pressure got zero friction");
+  // The law for a chunk of points in one array call (SIMD inside, one R_a and E per contact pair),
+  // then the force point by point. A point without contact is evaluated at a NaN pressure (cheap,
+  // status invalid input) and neither read nor reported.
+  constexpr std::size_t chunk = 128;
+  double pressure[chunk];
+  friction_law_evaluation e[chunk];
+  for (std::size_t k0 = 0; k0 < static_cast<std::size_t>(nb); k0 += chunk) {
+    const std::size_t m = std::min(chunk, static_cast<std::size_t>(nb) - k0);
+    if (law != nullptr) {
+      for (std::size_t i = 0; i < m; ++i) {
+        const double fn = fnormal[k0 + i], area = areacont[k0 + i];
+        pressure[i] = fn > 0.0 && area > 0.0 ? fn / area : std::numeric_limits<double>::quiet_NaN();
       }
+      friction_law_evaluate_array(law, m, pressure, &contact.R_a, 1, &contact.E, 1, contact.policy, e, nullptr);
     }
-    double* f = ftangential + k * static_cast<std::size_t>(nf);
-    f[0] = -force;
-    for (int i = 1; i < nf; ++i) f[i] = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t k = k0 + i;
+      double force = 0.0;
+      const double fn = fnormal[k], area = areacont[k];
+      if (law != nullptr && fn > 0.0 && area > 0.0) {
+        const int status = e[i].status;
+        if (status >= 0) {
+          const double limit = e[i].tau_s * area, stick = fstickforce[k];
+          force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
+          if (!(force >= 0.0)) force = 0.0;
+        } else {
+          friction_law::abaqus::report("VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
+                                                        ? "a point outside the law's validity box (policy 2 = error) got zero friction"
+                                                        : "a point with an invalid pressure got zero friction");
+        }
+      }
+      double* f = ftangential + k * static_cast<std::size_t>(nf);
+      f[0] = -force;
+      for (int j = 1; j < nf; ++j) f[j] = 0.0;
+    }
   }
 }

@@ -9,10 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -41,6 +43,33 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 
 bool same(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// The array call's law values come from the runtime's SIMD batch (within batch_tolerance of the
+// scalar evaluation); the update is the same code. Branches, statuses and flags equal; every number
+// within 1e-13 of the largest magnitude of its group (tractions and their limit, slips, tangents,
+// energies): the update's quotients and differences add a few roundings.
+bool group_close(std::initializer_list<double> a, std::initializer_list<double> b) {
+  double scale = 0.0;
+  for (double y : b) scale = std::max(scale, std::abs(y));
+  for (auto x = a.begin(), y = b.begin(); x != a.end(); ++x, ++y)
+    if (!(std::abs(*x - *y) <= 1e-13 * scale)) return false;
+  return true;
+}
+
+::testing::AssertionResult close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
+  if (a.branch != b.branch || a.law_status != b.law_status || a.state.sliding != b.state.sliding)
+    return ::testing::AssertionFailure() << "branch or status differs";
+  const bool ok =
+      group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit}) &&
+      group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}) &&
+      group_close({a.plastic_slip[0], a.plastic_slip[1], a.state.elastic_slip[0], a.state.elastic_slip[1], a.state.accumulated_slip},
+                  {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1], b.state.accumulated_slip}) &&
+      group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
+                  {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}) &&
+      group_close({a.dissipation_increment, a.state.dissipation}, {b.dissipation_increment, b.state.dissipation}) &&
+      group_close({a.mu_s}, {b.mu_s});
+  return ok ? ::testing::AssertionSuccess() : ::testing::AssertionFailure() << "values differ";
 }
 
 friction_law_stick_slip_result blank_result() {
@@ -317,7 +346,7 @@ TEST(CApi, ReplayedHistoryGivesClosedFormTractions) {
   EXPECT_TRUE(same(full, replay));
 }
 
-TEST(CApi, StickSlipArrayEqualsScalarCalls) {
+TEST(CApi, StickSlipArrayMatchesScalarCalls) {
   Handle h(power_law_file);
   friction_law_contact c;
   friction_law_contact_init(&c, R_a, E);
@@ -341,7 +370,7 @@ TEST(CApi, StickSlipArrayEqualsScalarCalls) {
     for (std::size_t i = 0; i < n; ++i) {
       auto r = blank_result();
       EXPECT_EQ(friction_law_stick_slip(h.law, nf, &c, &in[i], &start[i], &r, &cs), status[i]);
-      EXPECT_TRUE(same(r, out[i])) << i;
+      EXPECT_TRUE(close(r, out[i])) << i;
     }
     EXPECT_EQ(std::memcmp(&ca, &cs, sizeof ca), 0);
     EXPECT_EQ(status[5], FRICTION_LAW_INVALID_INPUT);
@@ -397,7 +426,7 @@ TEST(CApi, ThreadsSharingOneHandleGetTheSingleThreadedResults) {
   for (std::size_t i = 0; i < n; ++i)
     in[i] = {1e3 + 500.0 * static_cast<double>(i), {1e-8 * static_cast<double>(i % 13), -3e-9}, 0};
   std::vector<friction_law_stick_slip_result> reference(n, blank_result());
-  friction_law_stick_slip_array(h.law, 2, &c, n, in.data(), start.data(), reference.data(), nullptr, nullptr);
+  for (std::size_t i = 0; i < n; ++i) friction_law_stick_slip(h.law, 2, &c, &in[i], &start[i], &reference[i], nullptr);
   std::vector<std::vector<friction_law_stick_slip_result>> results(4, std::vector<friction_law_stick_slip_result>(n, blank_result()));
   std::vector<friction_law_counters> counters(4, friction_law_counters{});
   std::vector<std::thread> threads;

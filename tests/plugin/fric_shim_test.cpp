@@ -1,16 +1,20 @@
 // The FRIC entry point called from C++: the optional PROPS(4) (dynamic ratio) and PROPS(5)
-// (delta_min), their validation, and the replay of an increment from the same STATEV. Every test
+// (delta_min), their validation, and the replay of an increment from the same STATEV; VFRICTION
+// over a block longer than its evaluation chunks. Every test
 // uses the same law (the shim loads it once per process), so the suite also runs as one process.
 #include "friction_law/abaqus_fric.h"
+#include "friction_law/abaqus_vfriction.h"
 #include "friction_law/friction_law.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 
 namespace {
@@ -90,6 +94,31 @@ TEST(FricShim, DeltaMinFromProps5FloorsTheLimitingDisplacement) {
   c.run();
   EXPECT_DOUBLE_EQ(c.ddtddg[0], 3e5 / 1e-5);
   EXPECT_DOUBLE_EQ(c.tau[0], 3e4);
+}
+
+// VFRICTION evaluates its block in chunks through the array call: 300 points (two chunk
+// boundaries), some without contact, some sticking; Coulomb's batch is exact, so each force is
+// min(F_stick, 0.3 F_n) to the bit.
+TEST(VFrictionShim, LongBlockGivesEveryPointItsForce) {
+  use_test_law();
+  const int nblock = 300, nfricdir = 2, ndir = 3, nprops = 3, zero = 0, one = 1;
+  std::vector<double> fnormal(nblock), area(nblock, 2e-6), stick(nblock), ftangential(2 * nblock, -1.0);
+  for (int k = 0; k < nblock; ++k) {
+    fnormal[k] = k % 7 == 0 ? 0.0 : 0.01 * (1.0 + k);
+    stick[k] = (k % 2 == 0 ? 0.5 : 2.0) * 0.3 * fnormal[k];
+  }
+  area[11] = 0.0;
+  const double props[3] = {6e-7, 13.6e6, 0}, none[1] = {0.0};
+  vfriction_(ftangential.data(), nullptr, &nblock, &nblock, &zero, &one, &one, &one, &nfricdir, &ndir, &zero, &nprops,
+             &zero, &zero, &zero, none, "", "", "", &zero, &zero, props, none, stick.data(), none, fnormal.data(),
+             area.data(), none, none, none, none, none, none, none, none, none, none, none, none, 0, 0, 0);
+  for (int k = 0; k < nblock; ++k) {
+    const bool contact = fnormal[k] > 0.0 && area[k] > 0.0;
+    const double limit = 0.3 * (fnormal[k] / area[k]) * area[k];
+    const double expected = contact ? std::min(stick[k], limit) : 0.0;
+    EXPECT_EQ(ftangential[2 * k], -expected) << k;
+    EXPECT_EQ(ftangential[2 * k + 1], 0.0) << k;
+  }
 }
 
 } // namespace

@@ -121,25 +121,46 @@ int load(friction_law_law** law, char* error, std::size_t error_size, const Make
   }
 }
 
-// The scalar stick/slip call, shared by the array call so that both give the same bits.
-int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& contact, OutOfRangePolicy policy,
-                     const friction_law_stick_slip_input& in, const friction_law_slip_state& start,
-                     friction_law_stick_slip_result& out, EvaluationCounters& counters) noexcept {
+// The point of a block as the C result.
+void copy_evaluation(const BatchBlock& b, std::size_t i, friction_law_evaluation& out) noexcept {
+  out.mu_s = b.mu_s[i];
+  out.tau_s = b.tau_s[i];
+  out.delta_l = b.delta_l[i];
+  out.dmu_dp = b.dmu_dp[i];
+  out.dtau_dp = b.dtau_dp[i];
+  out.ddelta_dp = b.ddelta_dp[i];
+  out.in_range = b.in_range[i] ? 1 : 0;
+  out.status = to_code(b.status[i]);
+}
+
+// The law is read only for a closed contact (an open one, or p <= 0, takes the open branch);
+// a NaN pressure is not <= 0 and fails in the evaluation.
+bool reads_law(const friction_law_stick_slip_input& in) noexcept { return in.open == 0 && !(in.pressure <= 0.0); }
+
+// What the update needs from the law at one point (zero for an open contact).
+struct LawAtPoint {
+  int status = FRICTION_LAW_OK;
+  LawPoint values{0.0, 0.0, 0.0, 0.0};
+  double mu_s = 0.0;
+};
+
+LawAtPoint law_at(const Evaluation& e) noexcept {
+  return {to_code(e.status), {e.tau_s, e.dtau_dp, e.delta_l, e.ddelta_dp}, e.mu_s};
+}
+
+LawAtPoint law_at(const BatchBlock& b, std::size_t i) noexcept {
+  return {to_code(b.status[i]), {b.tau_s[i], b.dtau_dp[i], b.delta_l[i], b.ddelta_dp[i]}, b.mu_s[i]};
+}
+
+// The stick/slip update of one point given the law there, shared by the scalar and the array call.
+int update_point(int nfdir, const friction_law_contact& contact, const friction_law_stick_slip_input& in,
+                 const friction_law_slip_state& start, const LawAtPoint& law, friction_law_stick_slip_result& out) noexcept {
+  if (law.status < 0) return law.status;
   StickSlipInput input;
   input.pressure = in.pressure;
   input.slip_increment = {in.slip_increment[0], in.slip_increment[1]};
   input.open = in.open != 0;
-  int law_status = FRICTION_LAW_OK;
-  double mu_s = 0.0;
-  // The law is read only for a closed contact (an open one, or p <= 0, takes the open branch);
-  // a NaN pressure is not <= 0 and fails in the evaluation.
-  if (!input.open && !(in.pressure <= 0.0)) {
-    const Evaluation e = law.evaluate(in.pressure, contact.R_a, contact.E, policy, &counters);
-    law_status = to_code(e.status);
-    if (law_status < 0) return law_status;
-    input.law = {e.tau_s, e.dtau_dp, e.delta_l, e.ddelta_dp};
-    mu_s = e.mu_s;
-  }
+  input.law = law.values;
   SlipState s;
   s.elastic_slip = {start.elastic_slip[0], start.elastic_slip[1]};
   s.accumulated_slip = start.accumulated_slip;
@@ -157,7 +178,7 @@ int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& cont
   }
   for (int i = 0; i < 4; ++i) out.dtau_dgamma[i] = r.dtau_dgamma[i];
   out.dissipation_increment = r.dissipation_increment;
-  out.mu_s = mu_s;
+  out.mu_s = law.mu_s;
   out.traction_limit = r.traction_limit;
   out.state.accumulated_slip = r.state.accumulated_slip;
   out.state.dissipation = r.state.dissipation;
@@ -165,8 +186,8 @@ int stick_slip_point(const Law& law, int nfdir, const friction_law_contact& cont
   out.branch = r.branch == Branch::stick ? FRICTION_LAW_BRANCH_STICK
                : r.branch == Branch::slip ? FRICTION_LAW_BRANCH_SLIP
                                           : FRICTION_LAW_BRANCH_OPEN;
-  out.law_status = law_status;
-  return law_status;
+  out.law_status = law.status;
+  return law.status;
 }
 
 } // namespace
@@ -263,12 +284,19 @@ FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, si
   if (n == 0) return FRICTION_LAW_OK;
   if (p_n == nullptr || R_a == nullptr || E == nullptr || out == nullptr) return FRICTION_LAW_INVALID_ARGUMENT;
   if ((n_R_a != 1 && n_R_a != n) || (n_E != 1 && n_E != n)) return FRICTION_LAW_INVALID_ARGUMENT;
+  // In blocks through the runtime's batch path: SIMD with one R_a and E (law.hpp, evaluate_block).
+  const std::size_t sr = n_R_a == 1 ? 0 : 1, se = n_E == 1 ? 0 : 1;
   EvaluationCounters c;
   int first = FRICTION_LAW_OK;
-  for (std::size_t i = 0; i < n; ++i) {
-    // The same call as friction_law_evaluate: the same bits.
-    copy_evaluation(law->law.evaluate(p_n[i], R_a[n_R_a == 1 ? 0 : i], E[n_E == 1 ? 0 : i], p, &c), out[i]);
-    if (out[i].status < 0 && first == FRICTION_LAW_OK) first = out[i].status;
+  BatchBlock b;
+  for (std::size_t i0 = 0; i0 < n; i0 += batch_block_size) {
+    const std::size_t m = n - i0 < batch_block_size ? n - i0 : batch_block_size;
+    law->law.evaluate_block(p_n + i0, R_a + i0 * sr, sr, E + i0 * se, se, m, p, b);
+    b.record(m, c);
+    for (std::size_t i = 0; i < m; ++i) {
+      copy_evaluation(b, i, out[i0 + i]);
+      if (out[i0 + i].status < 0 && first == FRICTION_LAW_OK) first = out[i0 + i].status;
+    }
   }
   add_counters(counters, c);
   return first;
@@ -295,7 +323,9 @@ FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int sl
       !resolve_policy(law->law, contact->policy, p))
     return FRICTION_LAW_INVALID_ARGUMENT;
   EvaluationCounters c;
-  const int status = stick_slip_point(law->law, slip_directions, *contact, p, *in, *start, *out, c);
+  LawAtPoint at;
+  if (reads_law(*in)) at = law_at(law->law.evaluate(in->pressure, contact->R_a, contact->E, p, &c));
+  const int status = update_point(slip_directions, *contact, *in, *start, at, *out);
   add_counters(counters, c);
   return status;
 }
@@ -312,12 +342,27 @@ FRICTION_LAW_API int friction_law_stick_slip_array(const friction_law_law* law, 
     return FRICTION_LAW_INVALID_ARGUMENT;
   if (n == 0) return FRICTION_LAW_OK;
   if (in == nullptr || start == nullptr || out == nullptr) return FRICTION_LAW_INVALID_ARGUMENT;
+  // The law in blocks through the runtime's batch path (one R_a and E: SIMD), then the update per
+  // point. Open points are evaluated too (at p = 0) but neither read nor counted.
   EvaluationCounters c;
   int first = FRICTION_LAW_OK;
-  for (std::size_t i = 0; i < n; ++i) {
-    const int s = stick_slip_point(law->law, slip_directions, *contact, p, in[i], start[i], out[i], c);
-    if (status != nullptr) status[i] = s;
-    if (s < 0 && first == FRICTION_LAW_OK) first = s;
+  BatchBlock b;
+  double pressure[batch_block_size];
+  for (std::size_t i0 = 0; i0 < n; i0 += batch_block_size) {
+    const std::size_t m = n - i0 < batch_block_size ? n - i0 : batch_block_size;
+    for (std::size_t i = 0; i < m; ++i) pressure[i] = reads_law(in[i0 + i]) ? in[i0 + i].pressure : 0.0;
+    law->law.evaluate_block(pressure, &contact->R_a, 0, &contact->E, 0, m, p, b);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t k = i0 + i;
+      LawAtPoint at;
+      if (reads_law(in[k])) {
+        c.record(b.status[i]);
+        at = law_at(b, i);
+      }
+      const int s = update_point(slip_directions, *contact, in[k], start[k], at, out[k]);
+      if (status != nullptr) status[k] = s;
+      if (s < 0 && first == FRICTION_LAW_OK) first = s;
+    }
   }
   add_counters(counters, c);
   return first;

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 namespace friction_law::runtime {
@@ -156,40 +155,6 @@ Evaluation Law::evaluate(double p_n, double R_a, double E, OutOfRangePolicy poli
 
 Evaluation Law::evaluate(double p_n, double R_a, double E, EvaluationCounters* counters) const noexcept {
   return evaluate(p_n, R_a, E, header_.out_of_range, counters);
-}
-
-std::size_t Law::evaluate_batch(std::span<const double> p_n, std::span<const double> R_a, std::span<const double> E,
-                                std::span<Evaluation> out, OutOfRangePolicy policy,
-                                EvaluationCounters* counters) const {
-  const std::size_t n = p_n.size();
-  const auto fits = [n](std::size_t m) { return m == 1 || m == n; };
-  if (out.size() != n || !fits(R_a.size()) || !fits(E.size()))
-    throw std::invalid_argument("evaluate_batch: out must have p_n.size() entries and R_a, E 1 or p_n.size()");
-  std::size_t failed = 0;
-  if (R_a.size() == 1 && E.size() == 1 && valid_input(0.0, R_a[0], E[0])) {
-    // One surface and one rubber for all points (an FE contact pair): the R_a and E part of the
-    // form is prepared once. The same functions run in the scalar path, so the bits agree.
-    const Target x = target(header_.box.p_n.min, R_a[0], E[0], policy);
-    std::visit(
-        [&](const auto& f) {
-          const auto surface = f.surface(x.R_a, x.E);
-          const auto form = [&](double p, double, double) { return f.at_surface(p, surface); };
-          for (std::size_t i = 0; i < n; ++i) {
-            evaluate_with(p_n[i], R_a[0], E[0], policy, out[i], form);
-            if (counters) counters->record(out[i].status);
-            failed += !has_values(out[i].status);
-          }
-        },
-        form_);
-    return failed;
-  }
-  const std::size_t sr = R_a.size() == 1 ? 0 : 1, se = E.size() == 1 ? 0 : 1;
-  for (std::size_t i = 0; i < n; ++i) {
-    evaluate_into(p_n[i], R_a[i * sr], E[i * se], policy, out[i]);
-    if (counters) counters->record(out[i].status);
-    failed += !has_values(out[i].status);
-  }
-  return failed;
 }
 
 } // namespace friction_law::runtime

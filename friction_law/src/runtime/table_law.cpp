@@ -143,6 +143,29 @@ inline PointValues TableLaw::interpolate(double p_n, const Surface& s) const noe
   return out;
 }
 
+bool TableLaw::pressure_slice(const Surface& s, PressureSlice& out) const noexcept {
+  const LogAxis& axis = axes_[0];
+  const std::size_t n = axis.size();
+  if (n > max_slice_nodes || !(axis.degenerate() || axis.uniform())) return false;
+  // Node i of the slice is what interpolate calls p0 for a point in cell i (and p1 for cell i - 1).
+  const std::array<double, 2>* v = &ln_values_[row_ * s.r.i + plane_ * s.e.i];
+  const std::size_t sp = strides_[0], sr = strides_[1], se = strides_[2];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::array<double, 2>* w = v + i * sp;
+    const Pair node = lerp(lerp(w[0], w[se], s.e.t), lerp(w[sr], w[sr + se], s.e.t), s.r.t);
+    out.ln_tau[i] = node[0];
+    out.ln_delta[i] = node[1];
+  }
+  out.ln_tau[n] = out.ln_tau[n - 1];
+  out.ln_delta[n] = out.ln_delta[n - 1];
+  out.degenerate = axis.degenerate();
+  out.ln_first = axis.ln_first();
+  out.inv_step = axis.degenerate() ? 0.0 : axis.inv_step();
+  out.last_cell = axis.last_cell();
+  out.has_delta = has_delta_;
+  return true;
+}
+
 TableLaw::Surface TableLaw::surface(double R_a, double E) const noexcept { return locate_surface(R_a, E); }
 
 PointValues TableLaw::at_surface(double p_n, const Surface& s) const noexcept { return interpolate(p_n, s); }

@@ -25,6 +25,7 @@
 #include "friction_law/runtime/table_law.hpp"
 #include "friction_law/runtime/validity_box.hpp"
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -41,6 +42,26 @@ std::string_view kind_name(LawKind kind) noexcept;
 
 // Default regularisation pressure as a fraction of the box's p_n.min.
 inline constexpr double default_regularisation_fraction = 1e-3;
+
+// Points per block of the batch path (law_batch.cpp): large enough to spread the per-pair work
+// (ln R_a, ln E, the table slice) thin, small enough for the block's arrays to stay in L1.
+inline constexpr std::size_t batch_block_size = 128;
+// Largest relative difference between a SIMD batch value and evaluate()'s (exp_log.hpp's 1 ulp
+// exp and log against libm's, propagated through |ln p_n| <= 16 and |exponent| <= 2); for
+// d tau_s/d p_n = mu_s + p_n d mu_s/d p_n relative to mu_s, the size of its two terms.
+inline constexpr double batch_tolerance = 1e-14;
+
+// The results of one block as arrays (structure of arrays), field i belonging to point i.
+struct BatchBlock {
+  template <class T>
+  using Lanes = std::array<T, batch_block_size>;
+  Lanes<double> mu_s, tau_s, delta_l, dmu_dp, dtau_dp, ddelta_dp;
+  Lanes<Status> status;
+  Lanes<bool> in_range;
+  // Point i as an Evaluation, and the counters of points [0, n).
+  void copy_to(std::size_t i, Evaluation& e) const noexcept;
+  void record(std::size_t n, EvaluationCounters& counters) const noexcept;
+};
 
 // What every kind shares. fit_json and provenance_json are free-form JSON objects kept verbatim
 // (compact text, "" when absent) so that a law file round-trips without loss.
@@ -82,8 +103,9 @@ public:
   Evaluation evaluate(double p_n, double R_a, double E, OutOfRangePolicy policy,
                       EvaluationCounters* counters = nullptr) const noexcept;
 
-  // out[i] = evaluate(p_n[i], R_a[i or 0], E[i or 0], policy): R_a and E have size 1 (one value for
-  // all points) or p_n.size(); out has p_n.size(). Returns the number of points without values.
+  // out[i] = evaluate(p_n[i], R_a[i or 0], E[i or 0], policy), through evaluate_block (below: within
+  // batch_tolerance, or bit for bit): R_a and E have size 1 (one value for all points) or
+  // p_n.size(); out has p_n.size(). Returns the number of points without values.
   // Throws std::invalid_argument on mismatched sizes (checked once, before any evaluation).
   std::size_t evaluate_batch(std::span<const double> p_n, std::span<const double> R_a, std::span<const double> E,
                              std::span<Evaluation> out, OutOfRangePolicy policy,
@@ -92,6 +114,15 @@ public:
                              std::span<Evaluation> out, EvaluationCounters* counters = nullptr) const {
     return evaluate_batch(p_n, R_a, E, out, header_.out_of_range, counters);
   }
+
+  // The batch path for one block of n <= batch_block_size points: point i is evaluated at
+  // (p_n[i], R_a[i * R_a_step], E[i * E_step]) with R_a_step, E_step 0 (one value for the block) or 1.
+  // With one R_a and E (a contact pair) the block runs SIMD loops with exp_log.hpp's exp and log:
+  // statuses and in_range equal evaluate()'s, each value within batch_tolerance of it (relative;
+  // Coulomb bit for bit). Per-point R_a or E, and tables whose p_n nodes are not log-spaced, take
+  // the scalar path point by point: bit for bit.
+  void evaluate_block(const double* p_n, const double* R_a, std::size_t R_a_step, const double* E, std::size_t E_step,
+                      std::size_t n, OutOfRangePolicy policy, BatchBlock& out) const noexcept;
 
 private:
   struct Target {
@@ -105,6 +136,8 @@ private:
                      const FormAt& form) const noexcept;
   void evaluate_into(double p_n, double R_a, double E, OutOfRangePolicy policy, Evaluation& out) const noexcept;
   [[gnu::always_inline]] inline PointValues form_at(double p_n, double R_a, double E) const noexcept;
+  void scalar_block(const double* p_n, const double* R_a, std::size_t R_a_step, const double* E, std::size_t E_step,
+                    std::size_t n, OutOfRangePolicy policy, BatchBlock& out) const noexcept;
 
   LawHeader header_;
   Form form_;

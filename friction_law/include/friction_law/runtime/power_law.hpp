@@ -33,6 +33,23 @@ public:
   PointValues at_surface(double p_n, const Surface& s) const noexcept;
   PointValues at(double p_n, double R_a, double E) const noexcept { return at_surface(p_n, surface(R_a, E)); }
 
+  // What at_surface computes, as constants for a loop over p_n (law_batch.cpp):
+  // y = y_ref exp(a ln(p_n/p_ref) + surface) for tau_s and delta_l (delta_l.y_ref = 0: none).
+  struct Exponential {
+    double y_ref, a, surface;
+  };
+  struct PressureForm {
+    Exponential tau, delta;
+    double inv_p_ref;
+  };
+  PressureForm pressure_form(const Surface& s) const noexcept {
+    return {{tau_.y_ref, tau_.term.p_n, s.tau},
+            {delta_term_ ? delta_.y_ref : 0.0, delta_.term.p_n, s.delta},
+            inv_p_ref};
+  }
+  bool uses_R_a() const noexcept { return uses_R_a_; }
+  bool uses_E() const noexcept { return uses_E_; }
+
 private:
   // y = y_ref exp(a ln(p/p_ref) + b ln(R/R_ref) + c ln(E/E_ref)): the logarithms stay small, so
   // the result keeps ~1e-15 relative accuracy even for coefficients like 6e12 (eq. 7.3 in SI).

@@ -54,6 +54,19 @@ public:
   Surface surface(double R_a, double E) const noexcept;
   PointValues at_surface(double p_n, const Surface& s) const noexcept;
 
+  // The table along p_n at one (R_a, E), already interpolated in E and R_a: for points sharing R_a
+  // and E (law_batch.cpp) at_surface reduces to a lerp between two neighbours of this slice, with
+  // the same arithmetic. Only for log-spaced (or single) p_n nodes, at most max_slice_nodes.
+  static constexpr std::size_t max_slice_nodes = 256;
+  struct PressureSlice {
+    std::array<double, max_slice_nodes + 1> ln_tau, ln_delta;  // per p_n node; a single node is repeated
+    double ln_first, inv_step, last_cell;  // cell of ln p_n: (ln p_n - ln_first) inv_step in [0, last_cell]
+    bool degenerate;                       // one p_n node: the law ignores p_n
+    bool has_delta;
+  };
+  // False (out unwritten) when the p_n nodes are not log-spaced or too many.
+  bool pressure_slice(const Surface& s, PressureSlice& out) const noexcept;
+
 private:
   // The bodies of surface and at_surface, inlined into at (defined and used in table_law.cpp only).
   [[gnu::always_inline]] inline Surface locate_surface(double R_a, double E) const noexcept;
@@ -64,6 +77,11 @@ private:
     LogAxis() = default;
     explicit LogAxis(const std::vector<double>& nodes);
     bool degenerate() const noexcept { return degenerate_; }
+    bool uniform() const noexcept { return uniform_; }
+    double ln_first() const noexcept { return ln_first_; }
+    double inv_step() const noexcept { return inv_step_; }
+    double last_cell() const noexcept { return last_cell_; }
+    std::size_t size() const noexcept { return ln_.size(); }
     [[gnu::always_inline]] inline TableLaw::Cell locate(double ln_x) const noexcept;
 
   private:
