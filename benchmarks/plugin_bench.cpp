@@ -1,34 +1,91 @@
-// Cost of one stick/slip update through the C API of libstatic_friction.so (the path a solver
-// takes), with the power law of thesis eqs. 7.1-7.2: law evaluation (two exp/log power laws),
-// the update, and the C struct conversion; also the array call per point and one FRIC call
-// through the Abaqus shim. Results: docs/performance-plugin.md. Target: <= 100 ns per update.
+// Cost of the paths a solver takes through libstatic_friction.so, with the power law of thesis
+// eqs. 7.1-7.2 (two exp/log power laws): one C-API stick/slip update, the array calls per point
+// (evaluation and stick/slip, Coulomb, power law and a 16^3 table), one FRIC call and one
+// VFRICTION call over nBlock = 136 points through the Abaqus shims; and beside them a solver's
+// own built-in Coulomb doing the same job inline (the baseline a user compares against).
+// Results: docs/performance-plugin.md.
 #include "friction_law/abaqus_fric.h"
+#include "friction_law/abaqus_vfriction.h"
 #include "friction_law/friction_law.h"
+#include "friction_law/runtime/law.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 
 namespace {
 
 constexpr double R_a = 6e-7, E = 13.6e6;
+constexpr std::size_t n_points = 4096;
+
+friction_law_law* checked(int status, friction_law_law* l, const char* error) {
+  if (status != FRICTION_LAW_OK) {
+    std::fprintf(stderr, "%s\n", error);
+    std::exit(1);
+  }
+  return l;
+}
+
+friction_law_law* load(const char* path) {
+  friction_law_law* l = nullptr;
+  char error[512];
+  return checked(friction_law_load_file(path, &l, error, sizeof error), l, error);
+}
 
 friction_law_law* power_law() {
+  static friction_law_law* law = load(LAWS_DIR "/deladi2006_Fs_pn_Ra.json");
+  return law;
+}
+
+friction_law_law* coulomb_law() {
+  static friction_law_law* law = load(LAWS_DIR "/coulomb_0.3.json");
+  return law;
+}
+
+// A 16^3 table sampled from the power law over its box widened to R_a 0.1-2 um, E 1-100 MPa.
+friction_law_law* table_law() {
   static friction_law_law* law = [] {
+    using namespace friction_law::runtime;
+    LawHeader h;
+    h.name = "bench_table_16";
+    h.box = {{1e3, 1e6}, {1e-7, 2e-6}, {1e6, 1e8}};
+    TableGrid g{log_spaced(1e3, 1e6, 16), log_spaced(1e-7, 2e-6, 16), log_spaced(1e6, 1e8, 16)};
+    const PowerLaw pl({6.0319268265681405e-12, 1.28, -1.4, 0.0}, PowerLawTerm{9.976e-13, 0.55, -0.45, 0.0});
+    std::vector<double> tau(g.size()), delta(g.size());
+    for (std::size_t k = 0; k < 16; ++k)
+      for (std::size_t j = 0; j < 16; ++j)
+        for (std::size_t i = 0; i < 16; ++i) {
+          const PointValues v = pl.at(g.p_n[i], g.R_a[j], g.E[k]);
+          tau[g.index(i, j, k)] = v.tau_s;
+          delta[g.index(i, j, k)] = v.delta_l;
+        }
+    const std::string json = Law(h, TableLaw(std::move(g), std::move(tau), std::move(delta))).to_json();
     friction_law_law* l = nullptr;
     char error[512];
-    if (friction_law_load_file(LAWS_DIR "/deladi2006_Fs_pn_Ra.json", &l, error, sizeof error) != FRICTION_LAW_OK) {
-      std::fprintf(stderr, "%s\n", error);
-      std::exit(1);
-    }
-    return l;
+    return checked(friction_law_load_string(json.data(), json.size(), "bench table", &l, error, sizeof error), l, error);
   }();
   return law;
+}
+
+// Pressures of one contact pair's points: log-uniform in 1e4-1e6 Pa, fixed seed.
+const std::vector<double>& pressures() {
+  static const std::vector<double> p = [] {
+    std::vector<double> v(n_points);
+    std::uint64_t x = 88172645463325252ull;
+    for (double& q : v) {
+      x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+      q = 1e4 * std::pow(100.0, static_cast<double>(x >> 11) * 0x1p-53);
+    }
+    return v;
+  }();
+  return p;
 }
 
 // p changes every call (1e4..1e6 Pa, inside the box) so nothing can be reused; the increment is
@@ -60,9 +117,24 @@ void BM_CApiStickSlip1D_Slip(benchmark::State& s) { update(s, 1, 3.0); }
 void BM_CApiStickSlip2D_Stick(benchmark::State& s) { update(s, 2, 0.4); }
 void BM_CApiStickSlip2D_Slip(benchmark::State& s) { update(s, 2, 3.0); }
 
+// friction_law_evaluate_array over 4096 points of one contact pair (one R_a and E).
+void evaluate_array(benchmark::State& state, friction_law_law* law) {
+  const std::vector<double>& p = pressures();
+  std::vector<friction_law_evaluation> out(p.size());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        friction_law_evaluate_array(law, p.size(), p.data(), &R_a, 1, &E, 1, FRICTION_LAW_POLICY_DEFAULT, out.data(), nullptr));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(p.size()));
+}
+
+void BM_CApiEvaluateArray_Coulomb(benchmark::State& s) { evaluate_array(s, coulomb_law()); }
+void BM_CApiEvaluateArray_PowerLaw(benchmark::State& s) { evaluate_array(s, power_law()); }
+void BM_CApiEvaluateArray_Table16(benchmark::State& s) { evaluate_array(s, table_law()); }
+
 // The array call over 4096 points (1e3..1e7 Pa, a mix of stick, slip and clamped points).
-void BM_CApiStickSlipArray2D(benchmark::State& state) {
-  friction_law_law* law = power_law();
+void stick_slip_array(benchmark::State& state, friction_law_law* law) {
   friction_law_contact c;
   friction_law_contact_init(&c, R_a, E);
   const std::size_t n = 4096;
@@ -75,6 +147,52 @@ void BM_CApiStickSlipArray2D(benchmark::State& state) {
   }
   for (auto _ : state) {
     benchmark::DoNotOptimize(friction_law_stick_slip_array(law, 2, &c, n, in.data(), start.data(), out.data(), nullptr, nullptr));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
+}
+
+void BM_CApiStickSlipArray2D(benchmark::State& s) { stick_slip_array(s, power_law()); }
+void BM_CApiStickSlipArray2D_Coulomb(benchmark::State& s) { stick_slip_array(s, coulomb_law()); }
+void BM_CApiStickSlipArray2D_Table16(benchmark::State& s) { stick_slip_array(s, table_law()); }
+
+// A solver's own Coulomb stick/slip in 2D, as the baseline: penalty spring k, trial traction,
+// radial return onto mu p; the tangent and the state written as FRIC would.
+struct BuiltInCoulomb {
+  double mu = 0.3, k = 1e12;
+  void update(double p, const double* elastic, const double* dgam, double* tau, double* ddtddg, double* ddtddp,
+              double* new_elastic) const {
+    const double u0 = elastic[0] + dgam[0], u1 = elastic[1] + dgam[1];
+    const double t0 = k * u0, t1 = k * u1, limit = mu * p;
+    const double t = std::sqrt(t0 * t0 + t1 * t1);
+    const double scale = t > limit ? limit / t : 1.0;
+    tau[0] = scale * t0;
+    tau[1] = scale * t1;
+    ddtddp[0] = t > limit ? mu * t0 / t : 0.0;
+    ddtddp[1] = t > limit ? mu * t1 / t : 0.0;
+    ddtddg[0] = ddtddg[3] = scale * k;
+    ddtddg[1] = ddtddg[2] = 0.0;
+    new_elastic[0] = tau[0] / k;
+    new_elastic[1] = tau[1] / k;
+  }
+};
+
+// Over the same 4096 points as BM_CApiStickSlipArray2D.
+void BM_BuiltInCoulombStickSlip2D(benchmark::State& state) {
+  const std::size_t n = 4096;
+  std::vector<double> p(n), dg(2 * n), tau(2 * n), ddtddg(4 * n), ddtddp(2 * n), elastic(2 * n);
+  const double start[2] = {1e-9, -2e-9};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i) / static_cast<double>(n);
+    p[i] = 1e3 * std::exp(x * 9.21);
+    dg[2 * i] = 4e-8 * (x - 0.5);
+    dg[2 * i + 1] = 2e-8 * (0.5 - x);
+  }
+  const BuiltInCoulomb c;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i)
+      c.update(p[i], start, &dg[2 * i], &tau[2 * i], &ddtddg[4 * i], &ddtddp[2 * i], &elastic[2 * i]);
+    benchmark::DoNotOptimize(tau.data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
@@ -106,12 +224,85 @@ void BM_AbaqusFric2D(benchmark::State& state) {
   }
 }
 
+// One FRIC-sized point of the built-in Coulomb (the baseline of BM_AbaqusFric2D).
+void BM_BuiltInCoulombFric2D(benchmark::State& state) {
+  const BuiltInCoulomb c;
+  double p = 1e4, elastic[2] = {1e-9, 0.0}, dgam[2] = {2e-8, 1e-8}, tau[2], ddtddg[4], ddtddp[2], new_elastic[2];
+  for (auto _ : state) {
+    dgam[0] = -dgam[0];
+    p = p < 1e6 ? p * 1.01 : 1e4;
+    benchmark::DoNotOptimize(p);
+    c.update(p, elastic, dgam, tau, ddtddg, ddtddp, new_elastic);
+    benchmark::DoNotOptimize(tau);
+    benchmark::ClobberMemory();
+  }
+}
+
+// One VFRICTION call for nBlock = 136 points (Abaqus/Explicit's block size) with the process law
+// (the power law): normal forces 0.01-1 N on 1 mm^2 (1e4-1e6 Pa), stick forces around the limit so that about half stick.
+constexpr int vfriction_block = 136;
+struct VFrictionBlock {
+  std::vector<double> fnormal, area, stick, ftangential;
+  VFrictionBlock() : fnormal(vfriction_block), area(vfriction_block, 1e-6), stick(vfriction_block),
+                     ftangential(2 * vfriction_block) {
+    for (int k = 0; k < vfriction_block; ++k) {
+      fnormal[k] = 0.01 * std::pow(100.0, static_cast<double>(k) / vfriction_block);
+      stick[k] = (k % 2 == 0 ? 0.5 : 2.0) * 0.3 * fnormal[k];
+    }
+  }
+};
+
+void BM_AbaqusVFriction136(benchmark::State& state) {
+  setenv("FRICTION_LAW_FILE", LAWS_DIR "/deladi2006_Fs_pn_Ra.json", 1);
+  VFrictionBlock b;
+  const double props[3] = {R_a, E, 0};
+  const int nblock = vfriction_block, nfricdir = 2, ndir = 3, nprops = 3, zero = 0, one = 1;
+  const double none[1] = {0.0};
+  for (auto _ : state) {
+    b.fnormal[0] = b.fnormal[0] < 0.015 ? b.fnormal[0] * 1.001 : 0.01;
+    benchmark::DoNotOptimize(b.fnormal.data());
+    vfriction_(b.ftangential.data(), nullptr, &nblock, &nblock, &zero, &one, &one, &one, &nfricdir, &ndir, &zero, &nprops,
+               &zero, &zero, &zero, none, "", "", "", &zero, &zero, props, none, b.stick.data(), none, b.fnormal.data(),
+               b.area.data(), none, none, none, none, none, none, none, none, none, none, none, none, 0, 0, 0);
+    benchmark::DoNotOptimize(b.ftangential.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * vfriction_block);
+}
+
+// The same block through a solver's built-in Coulomb: F = min(F_stick, mu F_n) per point.
+void BM_BuiltInCoulombVFriction136(benchmark::State& state) {
+  VFrictionBlock b;
+  const double mu = 0.3;
+  for (auto _ : state) {
+    b.fnormal[0] = b.fnormal[0] < 0.015 ? b.fnormal[0] * 1.001 : 0.01;
+    benchmark::DoNotOptimize(b.fnormal.data());
+    for (int k = 0; k < vfriction_block; ++k) {
+      const double limit = mu * b.fnormal[k];
+      b.ftangential[2 * k] = -(b.stick[k] < limit ? b.stick[k] : limit);
+      b.ftangential[2 * k + 1] = 0.0;
+    }
+    benchmark::DoNotOptimize(b.ftangential.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * vfriction_block);
+}
+
 } // namespace
 
 BENCHMARK(BM_CApiStickSlip1D_Stick);
 BENCHMARK(BM_CApiStickSlip1D_Slip);
 BENCHMARK(BM_CApiStickSlip2D_Stick);
 BENCHMARK(BM_CApiStickSlip2D_Slip);
+BENCHMARK(BM_CApiEvaluateArray_Coulomb);
+BENCHMARK(BM_CApiEvaluateArray_PowerLaw);
+BENCHMARK(BM_CApiEvaluateArray_Table16);
+BENCHMARK(BM_BuiltInCoulombStickSlip2D);
+BENCHMARK(BM_CApiStickSlipArray2D_Coulomb);
 BENCHMARK(BM_CApiStickSlipArray2D);
+BENCHMARK(BM_CApiStickSlipArray2D_Table16);
+BENCHMARK(BM_BuiltInCoulombFric2D);
 BENCHMARK(BM_AbaqusFric2D);
+BENCHMARK(BM_BuiltInCoulombVFriction136);
+BENCHMARK(BM_AbaqusVFriction136);
 BENCHMARK_MAIN();

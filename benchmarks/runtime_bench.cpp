@@ -1,5 +1,6 @@
-// Cost of one law evaluation at an FE integration point (speed–accuracy tiers of docs/performance.md: Coulomb ~1 ns, power law
-// <= 30 ns, table <= 50 ns), scalar and batched over 4096 points. Results: docs/performance-runtime.md.
+// Cost of one law evaluation at an FE integration point, scalar and batched over 4096 points, each
+// kind beside the Coulomb law through the same path (speed–accuracy tiers of docs/performance.md).
+// Results: docs/performance-runtime.md.
 #include "friction_law/runtime/law.hpp"
 
 #include <benchmark/benchmark.h>
@@ -126,6 +127,21 @@ void batch_shared_surface(benchmark::State& state, const Law& law) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n_points));
 }
 
+// The blocks alone (structure of arrays, as a solver with its own arrays would read them): the
+// batch path without the copy into 56-byte Evaluation structs.
+void blocks_shared_surface(benchmark::State& state, const Law& law) {
+  const Points& s = points();
+  const double r = 6e-7, e = 1.36e7;
+  BatchBlock b;
+  for (auto _ : state) {
+    for (std::size_t i0 = 0; i0 < n_points; i0 += batch_block_size) {
+      law.evaluate_block(s.p.data() + i0, &r, 0, &e, 0, batch_block_size, law.default_policy(), b);
+      benchmark::DoNotOptimize(b.tau_s.data());
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n_points));
+}
+
 void BM_Coulomb(benchmark::State& s) { scalar(s, coulomb_law()); }
 void BM_PowerLawThesis(benchmark::State& s) { scalar(s, thesis_law()); }
 void BM_PowerLaw3(benchmark::State& s) { scalar(s, general_law()); }
@@ -134,6 +150,10 @@ void BM_Table(benchmark::State& s) { scalar(s, table(static_cast<std::size_t>(s.
 void BM_BatchCoulomb(benchmark::State& s) { batch(s, coulomb_law()); }
 void BM_BatchPowerLaw3(benchmark::State& s) { batch(s, general_law()); }
 void BM_BatchTable(benchmark::State& s) { batch(s, table(static_cast<std::size_t>(s.range(0)))); }
+void BM_BatchSharedCoulomb(benchmark::State& s) { batch_shared_surface(s, coulomb_law()); }
+void BM_BlocksSharedCoulomb(benchmark::State& s) { blocks_shared_surface(s, coulomb_law()); }
+void BM_BlocksSharedPowerLawThesis(benchmark::State& s) { blocks_shared_surface(s, thesis_law()); }
+void BM_BlocksSharedTable(benchmark::State& s) { blocks_shared_surface(s, table(static_cast<std::size_t>(s.range(0)))); }
 void BM_BatchSharedPowerLaw3(benchmark::State& s) { batch_shared_surface(s, general_law()); }
 void BM_BatchSharedPowerLawThesis(benchmark::State& s) { batch_shared_surface(s, thesis_law()); }
 void BM_BatchSharedTable(benchmark::State& s) { batch_shared_surface(s, table(static_cast<std::size_t>(s.range(0)))); }
@@ -148,7 +168,11 @@ BENCHMARK(BM_Table)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
 BENCHMARK(BM_BatchCoulomb);
 BENCHMARK(BM_BatchPowerLaw3);
 BENCHMARK(BM_BatchTable)->Arg(8)->Arg(16)->Arg(32);
+BENCHMARK(BM_BatchSharedCoulomb);
 BENCHMARK(BM_BatchSharedPowerLawThesis);
 BENCHMARK(BM_BatchSharedPowerLaw3);
 BENCHMARK(BM_BatchSharedTable)->Arg(8)->Arg(16)->Arg(32);
+BENCHMARK(BM_BlocksSharedCoulomb);
+BENCHMARK(BM_BlocksSharedPowerLawThesis);
+BENCHMARK(BM_BlocksSharedTable)->Arg(16);
 BENCHMARK_MAIN();

@@ -23,26 +23,26 @@ double ulp_error(double y, long double exact) {
   return static_cast<double>(std::abs(static_cast<long double>(y) - exact) / spacing);
 }
 
-template <class Draw>
-double max_exp_error(Draw draw, int n) {
+// Largest ulp error of f against the long-double exact over n points drawn by draw.
+template <class F, class Exact, class Draw>
+double max_error(F f, Exact exact, Draw draw, int n) {
   std::mt19937_64 rng(11);
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
     const double x = draw(rng);
-    worst = std::max(worst, ulp_error(el::exp(x), std::exp(static_cast<long double>(x))));
+    worst = std::max(worst, ulp_error(f(x), exact(static_cast<long double>(x))));
   }
   return worst;
 }
 
 template <class Draw>
+double max_exp_error(Draw draw, int n) {
+  return max_error(el::exp, [](long double x) { return std::exp(x); }, draw, n);
+}
+
+template <class Draw>
 double max_log_error(Draw draw, int n) {
-  std::mt19937_64 rng(12);
-  double worst = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double x = draw(rng);
-    worst = std::max(worst, ulp_error(el::log(x), std::log(static_cast<long double>(x))));
-  }
-  return worst;
+  return max_error(el::log, [](long double x) { return std::log(x); }, draw, n);
 }
 
 // The stated bound (exp_log.hpp): 1 ulp for results >= DBL_MIN, 1 subnormal spacing below

@@ -132,15 +132,27 @@ ErrorStatistics statistics(std::vector<double> errors) {
 
 LawAccuracy measure_accuracy(const runtime::Law& law, const std::vector<LawPoint3>& points,
                              const std::vector<DirectValues>& direct) {
-  std::vector<double> tau_errors, delta_errors;
+  std::vector<double> tau_errors, delta_errors, batch_tau_errors, batch_delta_errors;
+  double difference = 0.0;
+  const auto relative = [](double a, double b) { return b != 0.0 ? std::abs(a / b - 1.0) : std::abs(a); };
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto v = law.evaluate(points[i].pressure, points[i].roughness, points[i].modulus,
-                                runtime::OutOfRangePolicy::extrapolate);
-    if (direct[i].shear_strength > 0.0) tau_errors.push_back(std::abs(v.tau_s / direct[i].shear_strength - 1.0));
-    if (direct[i].limiting_displacement > 0.0 && law.has_limiting_displacement())
-      delta_errors.push_back(std::abs(v.delta_l / direct[i].limiting_displacement - 1.0));
+    const LawPoint3& x = points[i];
+    constexpr auto policy = runtime::OutOfRangePolicy::extrapolate;
+    const auto v = law.evaluate(x.pressure, x.roughness, x.modulus, policy);
+    runtime::Evaluation b;
+    law.evaluate_batch({&x.pressure, 1}, {&x.roughness, 1}, {&x.modulus, 1}, {&b, 1}, policy);
+    difference = std::max({difference, relative(b.tau_s, v.tau_s), relative(b.delta_l, v.delta_l)});
+    if (direct[i].shear_strength > 0.0) {
+      tau_errors.push_back(relative(v.tau_s, direct[i].shear_strength));
+      batch_tau_errors.push_back(relative(b.tau_s, direct[i].shear_strength));
+    }
+    if (direct[i].limiting_displacement > 0.0 && law.has_limiting_displacement()) {
+      delta_errors.push_back(relative(v.delta_l, direct[i].limiting_displacement));
+      batch_delta_errors.push_back(relative(b.delta_l, direct[i].limiting_displacement));
+    }
   }
-  return {statistics(std::move(tau_errors)), statistics(std::move(delta_errors))};
+  return {statistics(std::move(tau_errors)), statistics(std::move(delta_errors)), statistics(std::move(batch_tau_errors)),
+          statistics(std::move(batch_delta_errors)), difference};
 }
 
 } // namespace friction_law::fit

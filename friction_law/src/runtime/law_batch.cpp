@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -183,19 +184,18 @@ FRICTION_LAW_CLONES void table_values(const TableLaw::PressureSlice& s, std::siz
 
 } // namespace
 
-void BatchBlock::copy_to(std::size_t i, Evaluation& e) const noexcept {
-  e.mu_s = mu_s[i];
-  e.tau_s = tau_s[i];
-  e.delta_l = delta_l[i];
-  e.dmu_dp = dmu_dp[i];
-  e.dtau_dp = dtau_dp[i];
-  e.ddelta_dp = ddelta_dp[i];
-  e.in_range = in_range[i];
-  e.status = status[i];
-}
-
 void BatchBlock::record(std::size_t n, EvaluationCounters& counters) const noexcept {
-  for (std::size_t i = 0; i < n; ++i) counters.record(status[i]);
+  // Summed as counts over the block (a loop GCC vectorises), not point by point.
+  std::uint64_t clamped = 0, extrapolated = 0, errors = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    clamped += status[i] == Status::clamped;
+    extrapolated += status[i] == Status::extrapolated;
+    errors += !has_values(status[i]);
+  }
+  counters.evaluations += n;
+  counters.clamped += clamped;
+  counters.extrapolated += extrapolated;
+  counters.errors += errors;
 }
 
 // Point by point through the scalar path (bit for bit).
@@ -254,18 +254,16 @@ std::size_t Law::evaluate_batch(std::span<const double> p_n, std::span<const dou
   if (out.size() != n || !fits(R_a.size()) || !fits(E.size()))
     throw std::invalid_argument("evaluate_batch: out must have p_n.size() entries and R_a, E 1 or p_n.size()");
   const std::size_t sr = R_a.size() == 1 ? 0 : 1, se = E.size() == 1 ? 0 : 1;
-  std::size_t failed = 0;
+  EvaluationCounters counted;
   BatchBlock b;
   for (std::size_t i0 = 0; i0 < n; i0 += block) {
     const std::size_t m = std::min(block, n - i0);
     evaluate_block(p_n.data() + i0, R_a.data() + i0 * sr, sr, E.data() + i0 * se, se, m, policy, b);
-    for (std::size_t i = 0; i < m; ++i) {
-      b.copy_to(i, out[i0 + i]);
-      failed += !has_values(b.status[i]);
-    }
-    if (counters) b.record(m, *counters);
+    for (std::size_t i = 0; i < m; ++i) b.copy_to(i, out[i0 + i]);
+    b.record(m, counted);
   }
-  return failed;
+  if (counters) *counters += counted;
+  return counted.errors;
 }
 
 } // namespace friction_law::runtime

@@ -34,10 +34,16 @@ void add_kind(Report& out, nlohmann::json& kinds, const std::string& name, const
               const std::vector<LawPoint3>& points, const std::vector<DirectValues>& direct, double build_seconds) {
   const LawAccuracy a = measure_accuracy(law, points, direct);
   kinds.push_back({{"kind", name}, {"tau_s", statistics_json(a.shear_strength)},
-                   {"delta_l", statistics_json(a.limiting_displacement)}, {"build_seconds", build_seconds}});
+                   {"delta_l", statistics_json(a.limiting_displacement)},
+                   {"tau_s_batch", statistics_json(a.batch_shear_strength)},
+                   {"delta_l_batch", statistics_json(a.batch_limiting_displacement)},
+                   {"batch_max_difference", a.batch_max_difference}, {"build_seconds", build_seconds}});
   out.add(name + " tau_s p95", a.shear_strength.p95, "-", name + ": 95th percentile of |tau_s/direct - 1|");
+  out.add(name + " tau_s p95 batch", a.batch_shear_strength.p95, "-", name + ": the same through the SIMD batch path");
   if (a.limiting_displacement.points > 0)
     out.add(name + " delta_l p95", a.limiting_displacement.p95, "-", name + ": 95th percentile of |delta_l/direct - 1|");
+  out.add(name + " batch difference", a.batch_max_difference, "-",
+          name + ": largest |batch/scalar - 1| of tau_s and delta_l over the points");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {

@@ -43,8 +43,13 @@ struct ErrorStatistics {
   std::size_t points;       // points with direct > 0
 };
 
+// Errors of the scalar path (Law::evaluate) and of the SIMD batch path an explicit solver takes
+// (Law::evaluate_batch with the point's R_a and E as the pair's), and the largest relative
+// difference between the two paths' tau_s and delta_l over all points.
 struct LawAccuracy {
   ErrorStatistics shear_strength, limiting_displacement;
+  ErrorStatistics batch_shear_strength, batch_limiting_displacement;
+  double batch_max_difference;
 };
 
 LawAccuracy measure_accuracy(const runtime::Law& law, const std::vector<LawPoint3>& points,

@@ -59,7 +59,16 @@ struct BatchBlock {
   Lanes<Status> status;
   Lanes<bool> in_range;
   // Point i as an Evaluation, and the counters of points [0, n).
-  void copy_to(std::size_t i, Evaluation& e) const noexcept;
+  void copy_to(std::size_t i, Evaluation& e) const noexcept {
+    e.mu_s = mu_s[i];
+    e.tau_s = tau_s[i];
+    e.delta_l = delta_l[i];
+    e.dmu_dp = dmu_dp[i];
+    e.dtau_dp = dtau_dp[i];
+    e.ddelta_dp = ddelta_dp[i];
+    e.in_range = in_range[i];
+    e.status = status[i];
+  }
   void record(std::size_t n, EvaluationCounters& counters) const noexcept;
 };
 
