@@ -25,18 +25,17 @@ namespace {
 constexpr double R_a = 6e-7, E = 13.6e6;
 constexpr std::size_t n_points = 4096;
 
-friction_law_law* checked(int status, friction_law_law* l, const char* error) {
-  if (status != FRICTION_LAW_OK) {
-    std::fprintf(stderr, "%s\n", error);
-    std::exit(1);
-  }
-  return l;
+void check(int status, const char* error) {
+  if (status == FRICTION_LAW_OK) return;
+  std::fprintf(stderr, "%s\n", error);
+  std::exit(1);
 }
 
 friction_law_law* load(const char* path) {
   friction_law_law* l = nullptr;
   char error[512];
-  return checked(friction_law_load_file(path, &l, error, sizeof error), l, error);
+  check(friction_law_load_file(path, &l, error, sizeof error), error);
+  return l;
 }
 
 friction_law_law* power_law() {
@@ -69,7 +68,8 @@ friction_law_law* table_law() {
     const std::string json = Law(h, TableLaw(std::move(g), std::move(tau), std::move(delta))).to_json();
     friction_law_law* l = nullptr;
     char error[512];
-    return checked(friction_law_load_string(json.data(), json.size(), "bench table", &l, error, sizeof error), l, error);
+    check(friction_law_load_string(json.data(), json.size(), "bench table", &l, error, sizeof error), error);
+    return l;
   }();
   return law;
 }

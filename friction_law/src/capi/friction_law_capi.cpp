@@ -284,18 +284,28 @@ FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, si
   if (n == 0) return FRICTION_LAW_OK;
   if (p_n == nullptr || R_a == nullptr || E == nullptr || out == nullptr) return FRICTION_LAW_INVALID_ARGUMENT;
   if ((n_R_a != 1 && n_R_a != n) || (n_E != 1 && n_E != n)) return FRICTION_LAW_INVALID_ARGUMENT;
-  // In blocks through the runtime's batch path: SIMD with one R_a and E (law.hpp, evaluate_block).
-  const std::size_t sr = n_R_a == 1 ? 0 : 1, se = n_E == 1 ? 0 : 1;
   EvaluationCounters c;
   int first = FRICTION_LAW_OK;
-  BatchBlock b;
-  for (std::size_t i0 = 0; i0 < n; i0 += batch_block_size) {
-    const std::size_t m = n - i0 < batch_block_size ? n - i0 : batch_block_size;
-    law->law.evaluate_block(p_n + i0, R_a + i0 * sr, sr, E + i0 * se, se, m, p, b);
-    b.record(m, c);
-    for (std::size_t i = 0; i < m; ++i) {
-      copy_evaluation(b, i, out[i0 + i]);
-      if (out[i0 + i].status < 0 && first == FRICTION_LAW_OK) first = out[i0 + i].status;
+  const auto note = [&first](int status) {
+    if (status < 0 && first == FRICTION_LAW_OK) first = status;
+  };
+  if (n_R_a != 1 || n_E != 1) {
+    // Per-point R_a or E: the same call as friction_law_evaluate, the same bits.
+    for (std::size_t i = 0; i < n; ++i) {
+      copy_evaluation(law->law.evaluate(p_n[i], R_a[n_R_a == 1 ? 0 : i], E[n_E == 1 ? 0 : i], p, &c), out[i]);
+      note(out[i].status);
+    }
+  } else {
+    // One contact pair: in blocks through the runtime's SIMD batch path (law.hpp, evaluate_block).
+    BatchBlock b;
+    for (std::size_t i0 = 0; i0 < n; i0 += batch_block_size) {
+      const std::size_t m = n - i0 < batch_block_size ? n - i0 : batch_block_size;
+      law->law.evaluate_block(p_n + i0, R_a, 0, E, 0, m, p, b);
+      b.record(m, c);
+      for (std::size_t i = 0; i < m; ++i) {
+        copy_evaluation(b, i, out[i0 + i]);
+        note(out[i0 + i].status);
+      }
     }
   }
   add_counters(counters, c);

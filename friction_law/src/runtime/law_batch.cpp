@@ -255,6 +255,15 @@ std::size_t Law::evaluate_batch(std::span<const double> p_n, std::span<const dou
     throw std::invalid_argument("evaluate_batch: out must have p_n.size() entries and R_a, E 1 or p_n.size()");
   const std::size_t sr = R_a.size() == 1 ? 0 : 1, se = E.size() == 1 ? 0 : 1;
   EvaluationCounters counted;
+  if (sr != 0 || se != 0) {
+    // Per-point R_a or E: the scalar path straight into out (no block to stage through).
+    for (std::size_t i = 0; i < n; ++i) {
+      evaluate_into(p_n[i], R_a[i * sr], E[i * se], policy, out[i]);
+      counted.record(out[i].status);
+    }
+    if (counters) *counters += counted;
+    return counted.errors;
+  }
   BatchBlock b;
   for (std::size_t i0 = 0; i0 < n; i0 += block) {
     const std::size_t m = std::min(block, n - i0);
