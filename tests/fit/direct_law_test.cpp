@@ -56,3 +56,25 @@ TEST(DirectLaw, InvalidPointsGiveAStatusAndZeros) {
     EXPECT_EQ(e.mu_s, 0.0);
   }
 }
+
+TEST(LawAccuracy, BatchPathShowsTheScalarPathsErrors) {
+  // A power law measured against its own scalar values: zero error through the scalar path, and
+  // the SIMD batch path (the point's R_a and E as the pair's) within the runtime's batch tolerance.
+  using namespace friction_law::runtime;
+  LawHeader h;
+  h.box = {{1e3, 1e6}, {0.3e-6, 1.2e-6}, {6.75e6, 27e6}};
+  const Law law(h, PowerLaw({6.03e-12, 1.28, -1.4, 0.2}, PowerLawTerm{1e-12, 0.55, -0.45, -0.1}));
+  const auto points = random_points(small(), 500, 3);
+  std::vector<DirectValues> direct;
+  for (const auto& x : points) {
+    const auto e = law.evaluate(x.pressure, x.roughness, x.modulus);
+    direct.push_back({e.tau_s, e.delta_l});
+  }
+  const LawAccuracy a = measure_accuracy(law, points, direct);
+  EXPECT_EQ(a.shear_strength.max, 0.0);
+  EXPECT_EQ(a.batch_shear_strength.points, points.size());
+  EXPECT_LE(a.batch_shear_strength.max, batch_tolerance);
+  EXPECT_LE(a.batch_limiting_displacement.max, batch_tolerance);
+  EXPECT_LE(a.batch_max_difference, batch_tolerance);
+  EXPECT_GT(a.batch_max_difference, 0.0);  // the batch path really ran (its exp/log differ from libm's)
+}
