@@ -6,7 +6,7 @@
 // Accuracy: below 1 ulp of the exact value over the whole double range, subnormal inputs and
 // results included (largest measured error, against the long-double libm: exp 0.97 ulp, log
 // 0.81 ulp; tests/runtime/exp_log_test.cpp). glibc's std::exp and std::log are below 1 ulp too,
-// so the two differ by at most 1 ulp where both round the other way.
+// so the two can differ by 2 ulp at most (1 ulp at most over 8e6 random arguments measured).
 // Special values follow C99 Annex F: exp(NaN) = NaN, exp(+inf) = inf, exp(-inf) = 0; log(0) = -inf,
 // log(x < 0) = NaN, log(inf) = inf, log(NaN) = NaN. No floating-point exceptions are relied on.
 #include <algorithm>
