@@ -89,4 +89,15 @@ bool read_props(const double* props, int nprops, friction_law_contact& contact, 
   return true;
 }
 
+bool finite_pair(double a, double b) noexcept { return std::isfinite(a) && std::isfinite(b); }
+
+double friction_force(double limit, double stick) noexcept {
+  double force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
+  if (!std::isfinite(force)) {
+    report("VFRICTION", "a point whose friction force is not finite (tau_s * area overflowed) got zero friction");
+    return 0.0;
+  }
+  return force >= 0.0 ? force : 0.0;
+}
+
 } // namespace friction_law::abaqus

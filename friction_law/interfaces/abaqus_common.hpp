@@ -24,4 +24,13 @@ bool read_props(const double* props, int nprops, friction_law_contact& contact, 
 // (a solver calls the entry point millions of times; one line tells the analyst what is wrong).
 void report(const char* entry, const char* message) noexcept;
 
+// True when both values are finite: the last check before FRIC_COEF writes a coefficient.
+bool finite_pair(double a, double b) noexcept;
+
+// The magnitude of VFRICTION's tangential force: min(F_lim, F_stick), finite and >= 0. F_lim =
+// tau_s * area overflows to inf for huge areas; a NaN or infinite stick force then leaves no finite
+// force, and the point gets zero friction with a report (VFRICTION has no cut-back request). A NaN
+// stick force under a finite limit gives the limit; a negative one gives 0.
+double friction_force(double limit, double stick) noexcept;
+
 } // namespace friction_law::abaqus

@@ -20,6 +20,7 @@
 
 #include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
 
+#include <cmath>
 #include <cstddef>
 
 namespace {
@@ -31,6 +32,53 @@ constexpr double cut_back = 0.5;
 void fail(double* pnewdt, const char* message) noexcept {
   friction_law::abaqus::report("FRIC", message);
   if (!(*pnewdt <= cut_back)) *pnewdt = cut_back;
+}
+
+// What FRIC writes back, gathered first so that nothing is written unless every value is finite.
+struct FricOutputs {
+  double tau[2], ddtddp[2], dslip[2], ddtddg[4], statev[5];
+  double sed, sfd;
+};
+
+FricOutputs outputs_of(int n, const friction_law_stick_slip_result& r) noexcept {
+  FricOutputs o{};
+  double energy = 0.0;
+  for (int i = 0; i < n; ++i) {
+    o.tau[i] = r.traction[i];
+    o.ddtddp[i] = r.dtau_dp[i];
+    o.dslip[i] = r.plastic_slip[i];
+    o.statev[i] = r.state.elastic_slip[i];
+    energy += r.traction[i] * r.state.elastic_slip[i];
+    for (int j = 0; j < n; ++j) o.ddtddg[j * n + i] = r.dtau_dgamma[i * 2 + j];  // DDTDDG(i,j), column-major
+  }
+  o.statev[n] = r.state.sliding ? 1.0 : 0.0;
+  o.statev[n + 1] = r.state.accumulated_slip;
+  o.statev[n + 2] = r.state.dissipation;
+  o.sed = 0.5 * energy;              // elastic energy of the tangential spring at the end [J/m^2]
+  o.sfd = r.dissipation_increment;   // frictional dissipation of the increment [J/m^2]
+  return o;
+}
+
+// The stick/slip result is finite, but SED (a product of traction and elastic slip) can overflow.
+bool all_finite(int n, const FricOutputs& o) noexcept {
+  double sum = o.sed + o.sfd;
+  for (int i = 0; i < n; ++i) sum += o.tau[i] + o.ddtddp[i] + o.dslip[i];
+  for (int i = 0; i < n * n; ++i) sum += o.ddtddg[i];
+  for (int i = 0; i < n + 3; ++i) sum += o.statev[i];
+  return std::isfinite(sum);  // a NaN or inf term, or an overflowing sum: either is unusable
+}
+
+void write_outputs(int n, const FricOutputs& o, double* tau, double* ddtddg, double* ddtddp, double* dslip,
+                   double* sed, double* sfd, double* statev) noexcept {
+  for (int i = 0; i < n; ++i) {
+    tau[i] = o.tau[i];
+    ddtddp[i] = o.ddtddp[i];
+    dslip[i] = o.dslip[i];
+  }
+  for (int i = 0; i < n * n; ++i) ddtddg[i] = o.ddtddg[i];
+  for (int i = 0; i < n + 3; ++i) statev[i] = o.statev[i];
+  *sed = o.sed;
+  *sfd = o.sfd;
 }
 
 } // namespace
@@ -77,19 +125,8 @@ extern "C" FRICTION_LAW_API void fric_(
                      : friction_law_status_name(status));
     return;
   }
-  double energy = 0.0;
-  for (int i = 0; i < n; ++i) {
-    tau[i] = r.traction[i];
-    ddtddp[i] = r.dtau_dp[i];
-    dslip[i] = r.plastic_slip[i];
-    statev[i] = r.state.elastic_slip[i];
-    energy += r.traction[i] * r.state.elastic_slip[i];
-    for (int j = 0; j < n; ++j) ddtddg[j * n + i] = r.dtau_dgamma[i * 2 + j];  // DDTDDG(i,j), column-major
-  }
-  statev[n] = r.state.sliding ? 1.0 : 0.0;
-  statev[n + 1] = r.state.accumulated_slip;
-  statev[n + 2] = r.state.dissipation;
-  *sed = 0.5 * energy;                // elastic energy of the tangential spring at the end [J/m^2]
-  *sfd = r.dissipation_increment;     // frictional dissipation of the increment [J/m^2]
+  const FricOutputs o = outputs_of(n, r);
+  if (!all_finite(n, o)) return fail(pnewdt, "a non-finite result (SED or a tangent overflowed); nothing was written");
+  write_outputs(n, o, tau, ddtddg, ddtddp, dslip, sed, sfd, statev);
   *lm = 0;                            // relative motion with TAU and tangents given (stick included)
 }

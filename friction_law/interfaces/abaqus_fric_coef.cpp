@@ -33,9 +33,11 @@ extern "C" FRICTION_LAW_API void fric_coef_(
       const double p = pressure[k] < 0.0 ? 0.0 : pressure[k];
       friction_law_evaluation e;
       const int status = friction_law_evaluate(law, p, contact.R_a, contact.E, contact.policy, &e, nullptr);
-      if (status >= 0) {
+      if (status >= 0 && friction_law::abaqus::finite_pair(e.mu_s, e.dmu_dp)) {
         mu = e.mu_s;
         dmu = e.dmu_dp;
+      } else if (status >= 0) {
+        friction_law::abaqus::report("FRIC_COEF", "a non-finite coefficient was replaced by mu = 0");
       } else {
         friction_law::abaqus::report("FRIC_COEF", status == FRICTION_LAW_OUT_OF_RANGE
                                                       ? "a point outside the law's validity box (policy 2 = error) got mu = 0"

@@ -49,9 +49,7 @@ extern "C" FRICTION_LAW_API void vfriction_(
       friction_law_evaluation e;
       const int status = friction_law_evaluate(law, fn / area, contact.R_a, contact.E, contact.policy, &e, nullptr);
       if (status >= 0) {
-        const double limit = e.tau_s * area, stick = fstickforce[k];
-        force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
-        if (!(force >= 0.0)) force = 0.0;
+        force = friction_law::abaqus::friction_force(e.tau_s * area, fstickforce[k]);
       } else {
         friction_law::abaqus::report("VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
                                                       ? "a point outside the law's validity box (policy 2 = error) got zero friction"

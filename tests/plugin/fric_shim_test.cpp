@@ -92,4 +92,19 @@ TEST(FricShim, DeltaMinFromProps5FloorsTheLimitingDisplacement) {
   EXPECT_DOUBLE_EQ(c.tau[0], 3e4);
 }
 
+// SED = tau * gamma_e / 2 overflows although tau and gamma_e are finite (delta_min = 1e300 m, a
+// stretch of 1e299 m, p = 1e12 Pa): FRIC asks for a cut-back and writes nothing, no SED = inf.
+TEST(FricShim, OverflowingElasticEnergyRequestsACutBackAndWritesNothing) {
+  use_test_law();
+  FricCall c;
+  c.props[4] = 1e300;
+  c.press = 1e12;
+  c.statev[0] = 1e299;
+  const FricCall before = c;
+  c.run();
+  EXPECT_EQ(c.pnewdt, 0.5);
+  c.pnewdt = 1.0;
+  EXPECT_EQ(std::memcmp(&c, &before, sizeof c), 0);
+}
+
 } // namespace

@@ -1,10 +1,10 @@
 // Law file -> Law: schema "static-friction-law", version 1 (docs/law-file.md).
 #include "friction_law/runtime/law.hpp"
 
+#include "friction_law/runtime/json_limits.hpp"
 #include "json_fields.hpp"
 
 #include <fstream>
-#include <sstream>
 
 namespace friction_law::runtime {
 namespace {
@@ -111,6 +111,8 @@ Law read_law(const Json& doc) {
 }
 
 Law parse_with_origin(std::string_view json_text, const std::string& prefix) {
+  if (const std::string why = json_limits_violation(json_text); !why.empty())
+    throw LawError("", prefix + "refused: the text " + why);
   Json doc;
   try {
     doc = Json::parse(json_text);
@@ -133,10 +135,9 @@ Law Law::from_string(std::string_view json_text, std::string_view origin) {
 Law Law::from_file(const std::filesystem::path& path) {
   const std::string prefix = "law file '" + path.string() + "': ";
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LawError("", prefix + "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_with_origin(text.str(), prefix);
+  std::string text;
+  if (!in || !read_json_text(in, text)) throw LawError("", prefix + "cannot be read");
+  return parse_with_origin(text, prefix);
 }
 
 } // namespace friction_law::runtime

@@ -77,6 +77,20 @@ void open_result(const SlipState& start, StickSlipResult& r) noexcept {
   r.branch = Branch::open;
 }
 
+// |tau| <= tau_lim on the stick branch: k u_len <= k slip_limit = tau_lim holds in exact arithmetic,
+// but a subnormal k (tau_s -> 0) keeps few significant bits and k u can exceed tau_lim by 1e-7
+// relative. The traction is then scaled back onto the limit (to within rounding in 2D).
+void limit_stick_traction(int n, double tau_lim, Vec& traction) noexcept {
+  const double magnitude = length(n, traction);
+  if (!(magnitude > tau_lim)) return;
+  if (n == 1) {
+    traction[0] = std::copysign(tau_lim, traction[0]);
+    return;
+  }
+  const double scale = tau_lim / magnitude;
+  for (int i = 0; i < n; ++i) traction[i] *= scale;
+}
+
 void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start, StickSlipResult& r) noexcept {
   r = StickSlipResult{};
   for (int i = 0; i < n; ++i) {
@@ -85,6 +99,7 @@ void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start,
     r.dtau_dp[i] = sp.dk_dp * u[i];
     r.state.elastic_slip[i] = u[i];
   }
+  limit_stick_traction(n, sp.tau_lim, r.traction);
   r.traction_limit = sp.tau_lim;
   r.state.accumulated_slip = start.accumulated_slip;
   r.state.dissipation = start.dissipation;

@@ -21,6 +21,12 @@ void check_axis(const std::vector<double>& nodes, const std::string& field) {
     if (i > 0 && !(nodes[i] > nodes[i - 1]))
       throw LawError(indexed(field, i), "field '" + indexed(field, i) + "' must be > " + indexed(field, i - 1) +
                                             " (grid nodes strictly increasing)" + got(nodes[i]));
+    // Interpolation divides by the spacing of the logarithms: nodes that differ in the last digits
+    // have (nearly) equal logarithms and would make the cell search divide by zero.
+    if (i > 0 && !(std::log(nodes[i]) - std::log(nodes[i - 1]) >= table_min_log_spacing))
+      throw LawError(indexed(field, i), "field '" + indexed(field, i) + "' must be >= " + indexed(field, i - 1) +
+                                            " * exp(" + number_text(table_min_log_spacing) +
+                                            ") (minimum node spacing in log space)" + got(nodes[i]));
   }
 }
 
@@ -70,7 +76,9 @@ inline TableLaw::Cell TableLaw::LogAxis::locate(double ln_x) const noexcept {
     // and the integer conversion never sees an out-of-range value). Next to a node, rounding may
     // pick the neighbouring cell with t = 1 - 1e-16 instead of t = 0: the value differs by rounding.
     const double s = (ln_x - ln_first_) * inv_step_;
-    const auto i = static_cast<std::int64_t>(std::min(std::max(s, 0.0), last_cell_));
+    // max(0, s) before min: a NaN s becomes cell 0 (then a NaN result, reported by the caller)
+    // instead of an undefined conversion.
+    const auto i = static_cast<std::int64_t>(std::min(std::max(0.0, s), last_cell_));
     return {static_cast<std::size_t>(i), s - static_cast<double>(i), inv_step_};
   }
   const auto it = std::upper_bound(ln_.begin() + 1, ln_.end() - 1, ln_x);

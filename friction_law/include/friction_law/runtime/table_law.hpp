@@ -14,8 +14,12 @@ namespace friction_law::runtime {
 // Nodes per non-degenerate axis chosen by the resolution study (docs/law-file.md).
 inline constexpr std::size_t default_table_nodes_per_axis = 16;
 
+// Smallest accepted difference of the logarithms of neighbouring nodes (relative spacing 1e-6):
+// closer nodes carry no information a law file could use and make the log-space cells singular.
+inline constexpr double table_min_log_spacing = 1e-6;
+
 struct TableGrid {
-  std::vector<double> p_n;  // [Pa], strictly increasing, > 0; size 1 = the law ignores p_n
+  std::vector<double> p_n;  // [Pa], strictly increasing (see table_min_log_spacing), > 0; size 1 = the law ignores p_n
   std::vector<double> R_a;  // [m]
   std::vector<double> E;    // [Pa]
   std::size_t size() const noexcept { return p_n.size() * R_a.size() * E.size(); }
