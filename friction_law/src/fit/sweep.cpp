@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -182,9 +183,13 @@ SweepSummary run_sweep(const SweepConfig& c, const SweepOptions& o) {
   std::mutex write_mutex;
   std::atomic<std::size_t> next{0}, finished{0};
   const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
+  // The first failure of any worker (a results file that cannot be written, a disk that fills)
+  // stops the others and is rethrown after the join: an exception must not leave a std::thread.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  auto work = [&] {
     for (;;) {
-      if (o.stop && o.stop->load()) return;
+      if ((o.stop && o.stop->load()) || failed.load()) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= limit) return;
       const SweepRow row = run_sweep_task(c, pending[k]);
@@ -199,10 +204,19 @@ SweepSummary run_sweep(const SweepConfig& c, const SweepOptions& o) {
       }
     }
   };
+  auto worker = [&] {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(write_mutex);
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
+  };
   const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
   summary.ran = finished.load();
   summary.remaining = pending.size() - summary.ran;
   return summary;

@@ -1,6 +1,7 @@
 #include "friction_law/fit/sweep_config.hpp"
 
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/runtime/json_limits.hpp"
 #include "friction_law/runtime/table_law.hpp"
 
 #include <nlohmann/json.hpp>
@@ -42,15 +43,26 @@ double number_at(const json& j, const std::string& key, const std::string& path,
   return j[key].get<double>();
 }
 
+// A whole number in [lo, hi], checked before the conversion (a double outside the integer's range
+// has no defined conversion).
+template <class Integer>
+Integer integer_at(const json& j, const std::string& key, const std::string& path, Integer fallback, double lo,
+                   double hi) {
+  const double v = number_at(j, key, path, static_cast<double>(fallback));
+  require_in_range(path + key, v, lo, hi);
+  if (v != std::floor(v)) throw InputError(path + key, v, "a whole number");
+  return static_cast<Integer>(v);
+}
+
 void read_axis(const json& j, const std::string& key, LogAxis& axis) {
   if (!j.contains(key)) return;
   const json& a = j[key];
   const std::string path = key + ".";
   axis.min = number_at(a, "min", path, axis.min);
   axis.max = number_at(a, "max", path, axis.max);
-  axis.count = static_cast<int>(number_at(a, "count", path, axis.count));
+  axis.count = integer_at(a, "count", path, axis.count, 1, 1000);
   require_positive(path + "min", axis.min);
-  require_in_range(path + "count", axis.count, 1, 1000);
+  require_positive(path + "max", axis.max);  // finite: JSON reads 1e400 as inf
   if (axis.count == 1 ? axis.max != axis.min : !(axis.max > axis.min))
     throw InputError(path + "max", axis.max, axis.count == 1 ? "equal to min for one point" : "> min");
 }
@@ -58,11 +70,10 @@ void read_axis(const json& j, const std::string& key, LogAxis& axis) {
 void read_model_inputs(const json& j, SweepConfig& c) {
   if (j.contains("surface")) {
     const json& s = j["surface"];
-    c.surface.grid_points = static_cast<int>(number_at(s, "grid_points", "surface.", c.surface.grid_points));
+    c.surface.grid_points = integer_at(s, "grid_points", "surface.", c.surface.grid_points, 16, 4096);
     c.surface.spacing = number_at(s, "spacing", "surface.", c.surface.spacing);
     c.surface.correlation_over_spacing =
         number_at(s, "correlation_over_spacing", "surface.", c.surface.correlation_over_spacing);
-    require_in_range("surface.grid_points", c.surface.grid_points, 16, 4096);
     require_positive("surface.spacing", c.surface.spacing);
     require_in_range("surface.correlation_over_spacing", c.surface.correlation_over_spacing, 0.5,
                      c.surface.grid_points / 4.0);
@@ -90,6 +101,8 @@ void read_model_inputs(const json& j, SweepConfig& c) {
 } // namespace
 
 SweepConfig parse_sweep_config(const std::string& json_text, const std::string& origin) {
+  if (const std::string why = runtime::json_limits_violation(json_text); !why.empty())
+    throw InputError("sweep config '" + origin + "' (refused: the text " + why + ")", NAN, "a JSON object");
   json j;
   try {
     j = json::parse(json_text);
@@ -105,9 +118,8 @@ SweepConfig parse_sweep_config(const std::string& json_text, const std::string& 
   read_axis(j, "pressure", c.pressure);
   read_axis(j, "roughness", c.roughness);
   read_axis(j, "modulus", c.modulus);
-  c.surfaces_per_point = static_cast<int>(number_at(j, "surfaces_per_point", "", c.surfaces_per_point));
-  require_in_range("surfaces_per_point", c.surfaces_per_point, 1, 100000);
-  c.seed = static_cast<std::uint64_t>(number_at(j, "seed", "", static_cast<double>(c.seed)));
+  c.surfaces_per_point = integer_at(j, "surfaces_per_point", "", c.surfaces_per_point, 1, 100000);
+  c.seed = integer_at(j, "seed", "", c.seed, 0, 0x1p53);  // doubles hold every integer up to 2^53
   if (j.contains("independent_surfaces")) {
     if (!j["independent_surfaces"].is_boolean()) throw InputError("independent_surfaces", NAN, "true or false");
     c.independent_surfaces = j["independent_surfaces"].get<bool>();
@@ -125,11 +137,11 @@ SweepConfig parse_sweep_config(const std::string& json_text, const std::string& 
 }
 
 SweepConfig read_sweep_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("sweep config '" + path + "' (cannot be read)", NAN, "a readable JSON file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep_config(text.str(), path);
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  if (!in || !runtime::read_json_text(in, text))
+    throw InputError("sweep config '" + path + "' (cannot be read)", NAN, "a readable JSON file");
+  return parse_sweep_config(text, path);
 }
 
 std::vector<SweepTask> sweep_tasks(const SweepConfig& c) {

@@ -75,36 +75,53 @@ std::vector<SweepRow> read_sweep_results(const std::string& path) {
   return read_rows(path, torn);
 }
 
-SweepResultsWriter::SweepResultsWriter(const std::string& path) : path_(path) {
-  if (!std::filesystem::exists(path_) || std::filesystem::file_size(path_) == 0) {
-    const std::string tmp = path_ + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc);
-      out << sweep_csv_header << "\n";
-      if (!out) throw InputError("sweep results '" + path_ + "' (cannot be written)", NAN, "a writable path");
-    }
-    std::filesystem::rename(tmp, path_);
+namespace {
+
+// Writes `rows` under the header to a temporary file and renames it over `path`; on any failure
+// the temporary file is removed and `path` is left as it was.
+void replace_results(const std::string& path, const std::vector<SweepRow>& rows) {
+  const std::string tmp = path + ".tmp";
+  bool written = false;
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << sweep_csv_header << "\n";
+    for (const auto& r : rows) out << format_row(r) << "\n";
+    out.flush();
+    written = static_cast<bool>(out);
+  }
+  std::error_code ec;
+  if (written) std::filesystem::rename(tmp, path, ec);
+  if (!written || ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError("sweep results '" + path + "' (cannot be written: disk full or no permission)", NAN,
+                     "a writable path");
   }
 }
 
+} // namespace
+
+SweepResultsWriter::SweepResultsWriter(const std::string& path) : path_(path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path_, ec) || std::filesystem::file_size(path_, ec) == 0) replace_results(path_, {});
+}
+
 void SweepResultsWriter::append(const SweepRow& row) {
+  std::error_code ec;
+  const auto size_before = std::filesystem::file_size(path_, ec);
   std::ofstream out(path_, std::ios::app);
   out << format_row(row) << "\n";
   out.flush();
-  if (!out) throw InputError("sweep results '" + path_ + "' (write failed)", NAN, "a writable path");
+  if (out) return;
+  out.close();
+  // A disk that fills mid-row leaves part of a line: cut it off, so the file holds whole rows only.
+  if (!ec) std::filesystem::resize_file(path_, size_before, ec);
+  throw InputError("sweep results '" + path_ + "' (write failed: disk full?)", NAN, "a writable path");
 }
 
 void repair_sweep_results(const std::string& path) {
   bool torn = false;
   const auto rows = read_rows(path, torn);
-  if (!torn) return;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << sweep_csv_header << "\n";
-    for (const auto& r : rows) out << format_row(r) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
+  if (torn) replace_results(path, rows);
 }
 
 } // namespace friction_law::fit

@@ -29,14 +29,13 @@ void read_header_entry(AsciiHeader& h, const std::string& key, const std::string
     (key == "nx" ? h.nx : h.ny) = *v;
   } else if (key.rfind("meta.", 0) == 0) {
     if (!valid_metadata_key(key.substr(5))) fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
+    check_metadata_value(value, key, source, line);
     h.metadata[key.substr(5)] = value;
   }
   // Any other "key = value" comment is free text and ignored.
 }
 
-} // namespace
-
-HeightMap read_ascii_matrix(std::istream& in, const std::string& source) {
+HeightMap read_matrix(std::istream& in, const std::string& source) {
   AsciiHeader h;
   std::vector<double> z;
   std::size_t nx = 0, ny = 0, line_no = 0, first_row_line = 0;
@@ -51,6 +50,7 @@ HeightMap read_ascii_matrix(std::istream& in, const std::string& source) {
       continue;
     }
     const auto fields = split_fields(t);
+    if (fields.empty()) fail(source, line_no, "row holds separators but no values");
     if (ny == 0) {
       nx = fields.size();
       first_row_line = line_no;
@@ -74,9 +74,15 @@ HeightMap read_ascii_matrix(std::istream& in, const std::string& source) {
   if (h.ny && *h.ny != static_cast<double>(ny))
     fail(source, line_no, "header says ny = " + format_number(*h.ny) + " but the file has " + std::to_string(ny) +
                               " rows (truncated?)");
-  HeightMap map(nx, ny, *h.dx, *h.dy, std::move(z));
+  HeightMap map = checked_map(nx, ny, *h.dx, *h.dy, std::move(z), source);
   for (const auto& [k, v] : h.metadata) map.set_metadata(k, v);
   return map;
+}
+
+} // namespace
+
+HeightMap read_ascii_matrix(std::istream& in, const std::string& source) {
+  return as_file_error(source, [&] { return read_matrix(in, source); });
 }
 
 void write_ascii_matrix(const HeightMap& map, std::ostream& out) {

@@ -74,9 +74,13 @@ void copy_metadata(const GsfHeader& h, HeightMap& map, double xy_factor, const s
     if (std::find(std::begin(known), std::end(known), key) != std::end(known)) continue;
     const std::string name = key.rfind("meta.", 0) == 0 ? key.substr(5) : "gsf." + key;
     if (!valid_metadata_key(name)) fail(source, h.lines.at(key), "header key '" + key + "' is not a valid identifier");
+    check_metadata_value(value, key, source, h.lines.at(key));
     map.set_metadata(name, value);
   }
-  if (const auto it = h.entries.find("Title"); it != h.entries.end()) map.set_metadata("title", it->second);
+  if (const auto it = h.entries.find("Title"); it != h.entries.end()) {
+    check_metadata_value(it->second, "Title", source, h.lines.at("Title"));
+    map.set_metadata("title", it->second);
+  }
   for (const auto& [key, name] : {std::pair{"XOffset", "x_offset"}, std::pair{"YOffset", "y_offset"}}) {
     const auto it = h.entries.find(key);
     if (it == h.entries.end()) continue;
@@ -97,9 +101,7 @@ void float_to_le(float f, char* p) {
   for (int b = 0; b < 4; ++b) p[b] = static_cast<char>((u >> (8 * b)) & 0xFFu);
 }
 
-} // namespace
-
-HeightMap read_gsf(std::istream& in, const std::string& source) {
+HeightMap read_field(std::istream& in, const std::string& source) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw HeightMapFileError(source + ": read error");
   const std::size_t nul = bytes.find('\0');
@@ -127,9 +129,15 @@ HeightMap read_gsf(std::istream& in, const std::string& source) {
                                ", y index " + std::to_string(k / nx) + ") is not finite");
     z[k] = static_cast<double>(f) * zf;
   }
-  HeightMap map(nx, ny, lx / static_cast<double>(nx), ly / static_cast<double>(ny), std::move(z));
+  HeightMap map = checked_map(nx, ny, lx / static_cast<double>(nx), ly / static_cast<double>(ny), std::move(z), source);
   copy_metadata(h, map, xy, source);
   return map;
+}
+
+} // namespace
+
+HeightMap read_gsf(std::istream& in, const std::string& source) {
+  return as_file_error(source, [&] { return read_field(in, source); });
 }
 
 void write_gsf(const HeightMap& map, std::ostream& out) {

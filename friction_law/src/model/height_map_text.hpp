@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -16,6 +17,13 @@ namespace friction_law::model::text_io {
 
 [[noreturn]] inline void fail(const std::string& source, std::size_t line, const std::string& what) {
   throw HeightMapFileError(source + ":" + std::to_string(line) + ": " + what);
+}
+
+// Shortest text that reads back to the same double (std::to_chars round-trip guarantee).
+inline std::string format_number(double v) {
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
 }
 
 inline std::string trim(const std::string& s) {
@@ -61,6 +69,46 @@ inline std::optional<std::pair<std::string, std::string>> header_entry(const std
   return std::make_pair(std::move(key), trim(body.substr(eq + 1)));
 }
 
+// A metadata value must be one line of text (HeightMap::set_metadata): checked where the line
+// number is known, so the error names it.
+inline void check_metadata_value(const std::string& value, const std::string& key, const std::string& source,
+                                 std::size_t line) {
+  if (value.find_first_of(std::string("\r\n\0", 3)) != std::string::npos)
+    fail(source, line, "the value of '" + key + "' holds a carriage return, line feed or NUL byte (one line of text)");
+}
+
+// The map of a reader, with the grid checked as a file's content: spacings > 0 after the unit
+// conversion (a tiny value times 1e-9 underflows to 0) and extents nx·dx, ny·dy finite.
+inline HeightMap checked_map(std::size_t nx, std::size_t ny, double dx, double dy, std::vector<double> z,
+                             const std::string& source) {
+  const auto check = [&](const char* name, std::size_t n, double d) {
+    if (!(std::isfinite(d) && d > 0.0))
+      throw HeightMapFileError(source + ": grid spacing " + name + " = " + format_number(d) +
+                               " m after unit conversion (must be a finite number > 0)");
+    if (!std::isfinite(static_cast<double>(n) * d))
+      throw HeightMapFileError(source + ": grid extent " + std::to_string(n) + " × " + format_number(d) +
+                               " m along " + name + " overflows a double");
+  };
+  check("dx", nx, dx);
+  check("dy", ny, dy);
+  return HeightMap(nx, ny, dx, dy, std::move(z));
+}
+
+// Runs a reader so that it fails with HeightMapFileError only: a model-side InputError or
+// std::invalid_argument escaping a reader is a malformed file all the same, reported with its name.
+template <class Read>
+HeightMap as_file_error(const std::string& source, const Read& read) {
+  try {
+    return read();
+  } catch (const HeightMapFileError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {  // InputError derives from it
+    throw HeightMapFileError(source + ": " + e.what());
+  } catch (const std::length_error& e) {
+    throw HeightMapFileError(source + ": " + e.what());
+  }
+}
+
 // "1e-6 m" → 1e-6 (metres). A missing unit means metres.
 inline double length_with_unit(const std::string& value, const std::string& key, const std::string& source,
                                std::size_t line) {
@@ -75,6 +123,7 @@ inline double length_with_unit(const std::string& value, const std::string& key,
     factor = *f;
   }
   if (!(*v > 0.0)) fail(source, line, key + " = " + fields[0] + " must be > 0");
+  if (!(*v * factor > 0.0)) fail(source, line, key + " = '" + value + "' is below the smallest double once in metres");
   return *v * factor;
 }
 
@@ -85,11 +134,5 @@ inline double unit_factor(const std::string& value, const std::string& key, cons
   return *f;
 }
 
-// Shortest text that reads back to the same double (std::to_chars round-trip guarantee).
-inline std::string format_number(double v) {
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
-}
 
 } // namespace friction_law::model::text_io

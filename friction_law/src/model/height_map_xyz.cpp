@@ -27,6 +27,9 @@ struct Axis {
 Axis detect_axis(std::vector<double> values, const char* name, const std::string& source) {
   std::sort(values.begin(), values.end());
   const double range = values.back() - values.front();
+  if (!std::isfinite(range))
+    throw HeightMapFileError(source + ": " + name + " coordinates from " + format_number(values.front()) + " to " +
+                             format_number(values.back()) + " m span more than the largest double");
   if (!(range > 0.0))
     throw HeightMapFileError(source + ": inconsistent XYZ grid: all points have the same " + name +
                              " (need at least 2 grid columns)");
@@ -62,6 +65,7 @@ void read_header_entry(XyzHeader& h, const std::string& key, const std::string& 
   else if (key == "z_units") h.z_factor = unit_factor(value, "z_units", source, line);
   else if (key.rfind("meta.", 0) == 0) {
     if (!valid_metadata_key(key.substr(5))) fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
+    check_metadata_value(value, key, source, line);
     h.metadata[key.substr(5)] = value;
   }
 }
@@ -94,9 +98,7 @@ std::vector<Point> read_points(std::istream& in, const std::string& source, XyzH
   return points;
 }
 
-} // namespace
-
-HeightMap read_xyz(std::istream& in, const std::string& source) {
+HeightMap read_columns(std::istream& in, const std::string& source) {
   XyzHeader h;
   const std::vector<Point> points = read_points(in, source, h);
   std::vector<double> xs, ys;
@@ -121,11 +123,17 @@ HeightMap read_xyz(std::istream& in, const std::string& source) {
     seen[k] = p.line;
     z[k] = p.z;
   }
-  HeightMap map(ax.count, ay.count, ax.spacing, ay.spacing, std::move(z));
+  HeightMap map = checked_map(ax.count, ay.count, ax.spacing, ay.spacing, std::move(z), source);
   for (const auto& [k, v] : h.metadata) map.set_metadata(k, v);
   if (ax.origin != 0.0) map.set_metadata("x_offset", ax.origin);
   if (ay.origin != 0.0) map.set_metadata("y_offset", ay.origin);
   return map;
+}
+
+} // namespace
+
+HeightMap read_xyz(std::istream& in, const std::string& source) {
+  return as_file_error(source, [&] { return read_columns(in, source); });
 }
 
 void write_xyz(const HeightMap& map, std::ostream& out) {

@@ -1,6 +1,7 @@
 #include "cli/arguments.hpp"
 
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/runtime/json_limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -123,11 +124,14 @@ void Arguments::assign(const std::string& name, const std::string& value, const 
 }
 
 void Arguments::load_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read --config file '" + path + "'");
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  if (!in || !runtime::read_json_text(in, text)) throw UsageError("cannot read --config file '" + path + "'");
+  if (const std::string why = runtime::json_limits_violation(text); !why.empty())
+    throw UsageError("malformed --config file '" + path + "': the text " + why);
   nlohmann::json doc;
   try {
-    in >> doc;
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw UsageError("malformed --config file '" + path + "': " + e.what());
   }
