@@ -12,6 +12,10 @@ endif()
 option(STATIC_FRICTION_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(STATIC_FRICTION_TESTS "Build the GoogleTest suite" ON)
 option(STATIC_FRICTION_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STATIC_FRICTION_FUZZ "Build the libFuzzer targets of tests/fuzz, everything under ASan and UBSan (clang)" OFF)
+if(STATIC_FRICTION_FUZZ)
+  include(tests/fuzz/sanitizers.cmake)
+endif()
 
 # Every executable lands in build/bin, so the README and scripts have one place to look.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -39,6 +43,11 @@ if(STATIC_FRICTION_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(STATIC_FRICTION_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(STATIC_FRICTION_BENCHMARKS)

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libgsl-dev libfftw3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gfortran valgrind
+  clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes of the fuzz stage (scripts/fuzz_smoke.sh)
   gnuplot-nox fonts-dejavu-core python3
   openmpi-bin
   libdeal.ii-dev libsuitesparse-dev gmsh

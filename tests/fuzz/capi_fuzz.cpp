@@ -1,0 +1,150 @@
+// The C API's evaluation and stick/slip update, scalar and array, over every shipped law: a
+// success status carries finite values, |tau| <= the traction limit, dissipation >= 0 and the
+// history sums only grow; a failure leaves the outputs untouched; an array call equals the scalar
+// calls bit for bit (docs/reliability.md).
+#include "fuzz_inputs.hpp"
+#include "fuzz_invariants.hpp"
+
+#include "friction_law/friction_law.h"
+
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::vector<friction_law_law*> load_shipped_laws() {
+  std::vector<friction_law_law*> laws;
+  for (const auto& entry : std::filesystem::directory_iterator(LAWS_DIR)) {
+    friction_law_law* law = nullptr;
+    if (friction_law_load_file(entry.path().c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.push_back(law);
+  }
+  fuzz::require(!laws.empty(), "the shipped laws load");
+  return laws;
+}
+
+const std::vector<friction_law_law*>& laws() {
+  static const std::vector<friction_law_law*> all = load_shipped_laws();
+  return all;
+}
+
+// -1 (the law's default) to 2 are policies; -2 and 3 are unknown codes.
+int any_policy(FuzzedDataProvider& in) { return in.ConsumeIntegralInRange<int>(-2, 3); }
+
+bool same_bits(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
+
+void check_values(int status, const friction_law_evaluation& v) {
+  if (status < 0) return;
+  fuzz::require(fuzz::all_finite({v.mu_s, v.tau_s, v.delta_l, v.dmu_dp, v.dtau_dp, v.ddelta_dp}),
+                "evaluate: a success status carries finite values");
+  fuzz::require(v.tau_s >= 0.0 && v.delta_l >= 0.0, "evaluate: tau_s >= 0 and delta_l >= 0");
+}
+
+void fuzz_evaluate(const friction_law_law* law, FuzzedDataProvider& in) {
+  const int policy = any_policy(in);
+  const std::size_t n = in.ConsumeIntegralInRange<std::size_t>(1, 8);
+  const bool shared_surface = in.ConsumeBool();
+  std::vector<double> p(n), r(n), e(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p[i] = fuzz::physical(in, 1e5);
+    r[i] = fuzz::physical(in, 5e-7);
+    e[i] = fuzz::physical(in, 1e7);
+  }
+  const std::size_t nr = shared_surface ? 1 : n;
+  std::vector<friction_law_evaluation> array(n), scalar(n);
+  friction_law_counters ca{}, cs{};
+  const int first = friction_law_evaluate_array(law, n, p.data(), r.data(), nr, e.data(), nr, policy, array.data(), &ca);
+  int expected_first = FRICTION_LAW_OK;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = shared_surface ? 0 : i;
+    const int s = friction_law_evaluate(law, p[i], r[k], e[k], policy, &scalar[i], &cs);
+    if (s == FRICTION_LAW_INVALID_ARGUMENT) {  // an unknown policy code: nothing is evaluated
+      fuzz::require(first == FRICTION_LAW_INVALID_ARGUMENT, "evaluate_array refuses an unknown policy too");
+      return;
+    }
+    check_values(s, scalar[i]);
+    if (s < 0 && expected_first == FRICTION_LAW_OK) expected_first = s;
+  }
+  fuzz::require(first == expected_first, "evaluate_array returns the first failing scalar status");
+  fuzz::require(same_bits(array.data(), scalar.data(), n * sizeof(friction_law_evaluation)),
+                "evaluate_array equals the scalar calls bit for bit");
+  fuzz::require(same_bits(&ca, &cs, sizeof ca), "evaluate_array counts as the scalar calls do");
+}
+
+friction_law_contact any_contact(FuzzedDataProvider& in) {
+  friction_law_contact c;
+  friction_law_contact_init(&c, fuzz::physical(in, 5e-7), fuzz::physical(in, 1e7));
+  c.policy = any_policy(in);
+  if (in.ConsumeBool()) c.dynamic_ratio = in.ConsumeBool() ? in.ConsumeProbability<double>() : fuzz::any_double(in, 0.5);
+  if (in.ConsumeBool()) c.delta_min = fuzz::physical(in, 1e-9);
+  return c;
+}
+
+void check_update(int n, const friction_law_slip_state& start, const friction_law_stick_slip_result& r) {
+  const bool finite = fuzz::all_finite({r.traction[0], r.traction[1], r.dtau_dgamma[0], r.dtau_dgamma[1],
+                                        r.dtau_dgamma[2], r.dtau_dgamma[3], r.dtau_dp[0], r.dtau_dp[1],
+                                        r.plastic_slip[0], r.plastic_slip[1], r.dissipation_increment, r.mu_s,
+                                        r.traction_limit, r.state.elastic_slip[0], r.state.elastic_slip[1],
+                                        r.state.accumulated_slip, r.state.dissipation});
+  fuzz::require(finite, "stick/slip: a success status carries finite values");
+  if (!fuzz::within_limit(r.traction[0], n == 2 ? r.traction[1] : 0.0, r.traction_limit))
+    std::fprintf(stderr, "n %d branch %d tau (%.17g, %.17g) limit %.17g\n", n, r.branch, r.traction[0], r.traction[1],
+                 r.traction_limit);
+  fuzz::require(fuzz::within_limit(r.traction[0], n == 2 ? r.traction[1] : 0.0, r.traction_limit),
+                "stick/slip: |tau| <= traction limit");
+  fuzz::require(r.dissipation_increment >= 0.0, "stick/slip: dissipation increment >= 0");
+  fuzz::require(r.state.dissipation >= start.dissipation && r.state.accumulated_slip >= start.accumulated_slip,
+                "stick/slip: dissipation and accumulated slip never decrease");
+}
+
+void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
+  const int n = in.ConsumeIntegralInRange<int>(0, 3);  // 0 and 3 are invalid slip-direction counts
+  const friction_law_contact contact = any_contact(in);
+  const std::size_t count = in.ConsumeIntegralInRange<std::size_t>(1, 6);
+  std::vector<friction_law_stick_slip_input> inputs(count);
+  std::vector<friction_law_slip_state> starts(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    inputs[i].pressure = fuzz::physical(in, 1e5);
+    inputs[i].slip_increment[0] = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
+    inputs[i].slip_increment[1] = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
+    inputs[i].open = in.ConsumeIntegralInRange<int>(0, 9) == 0;
+    starts[i].elastic_slip[0] = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
+    starts[i].elastic_slip[1] = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
+    starts[i].accumulated_slip = fuzz::physical(in, 1e-6);
+    starts[i].dissipation = fuzz::physical(in, 1e-2);
+    starts[i].sliding = in.ConsumeBool();
+  }
+  // Untouched on failure: every output starts as the same pattern.
+  friction_law_stick_slip_result blank;
+  std::memset(&blank, 0xA5, sizeof blank);
+  std::vector<friction_law_stick_slip_result> scalar(count, blank), array(count, blank);
+  std::vector<int> scalar_status(count), array_status(count);
+  int expected_first = FRICTION_LAW_OK;
+  for (std::size_t i = 0; i < count; ++i) {
+    scalar_status[i] = friction_law_stick_slip(law, n, &contact, &inputs[i], &starts[i], &scalar[i], nullptr);
+    if (scalar_status[i] >= 0) check_update(n, starts[i], scalar[i]);
+    else fuzz::require(same_bits(&scalar[i], &blank, sizeof blank), "stick/slip: a failure leaves the result untouched");
+    if (scalar_status[i] < 0 && expected_first == FRICTION_LAW_OK) expected_first = scalar_status[i];
+  }
+  const int first = friction_law_stick_slip_array(law, n, &contact, count, inputs.data(), starts.data(), array.data(),
+                                                  array_status.data(), nullptr);
+  if (first == FRICTION_LAW_INVALID_ARGUMENT && expected_first == FRICTION_LAW_INVALID_ARGUMENT) return;
+  fuzz::require(first == expected_first, "stick_slip_array returns the first failing scalar status");
+  fuzz::require(array_status == scalar_status, "stick_slip_array statuses equal the scalar ones");
+  fuzz::require(same_bits(array.data(), scalar.data(), count * sizeof blank),
+                "stick_slip_array equals the scalar calls bit for bit");
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  FuzzedDataProvider in(data, size);
+  const auto& all = laws();
+  const friction_law_law* law = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)];
+  if (in.ConsumeBool()) fuzz_evaluate(law, in);
+  else fuzz_stick_slip(law, in);
+  return 0;
+}
