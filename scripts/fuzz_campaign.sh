@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
-STATIC_FRICTION_FUZZ_SECONDS=1 bash scripts/fuzz_smoke.sh >/dev/null  # configures and builds build-fuzz
+bash scripts/fuzz_smoke.sh --build-only >/dev/null
 [[ -x build-fuzz/bin/capi_fuzz ]] || { echo "fuzz campaign: no fuzz build (clang with libFuzzer missing)" >&2; exit 1; }
 
 seeds=tests/fuzz/seeds

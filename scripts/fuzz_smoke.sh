@@ -4,6 +4,7 @@
 # tests/fuzz and runs each for STATIC_FRICTION_FUZZ_SECONDS (default 20 s) through CTest (label
 # `fuzz`). Without clang and its libFuzzer runtime (Debian: clang, libclang-rt-14-dev, installed
 # by scripts/setup.sh) it says so and exits 0, so that a gcc-only machine still runs the suite.
+#   bash scripts/fuzz_smoke.sh [--build-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${STATIC_FRICTION_FUZZ_SECONDS:-20}"
@@ -30,5 +31,6 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=cl
   -DSTATIC_FRICTION_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build build-fuzz -j2 --target law_reader_fuzz capi_fuzz abaqus_fuzz height_map_fuzz sweep_config_fuzz
 built=$(date +%s)
+[[ "${1:-}" == "--build-only" ]] && exit 0
 ctest --test-dir build-fuzz -L fuzz --output-on-failure
 echo "fuzz: build $((built - start)) s, smoke runs $(($(date +%s) - built)) s" >&2

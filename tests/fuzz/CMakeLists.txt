@@ -24,7 +24,8 @@ set(STATIC_FRICTION_FUZZ_SECONDS 20 CACHE STRING "Length of each fuzz smoke test
 set(_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
 
 # add_fuzz_target(<name> <library> [seed directories...]): <name>.cpp -> executable <name>, and
-# the smoke test fuzz_<name>, which writes the inputs it finds to build-fuzz/tests/fuzz/corpus/<name>.
+# the smoke test fuzz_<name>, which writes the inputs it finds to build-fuzz/tests/fuzz/corpus/<name>
+# and a failing input to build-fuzz/fuzz-findings/<name>/.
 function(add_fuzz_target name library)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${library})
@@ -33,10 +34,11 @@ function(add_fuzz_target name library)
   target_compile_definitions(${name} PRIVATE LAWS_DIR="${FRICTION_LAW_LAWS_DIR}"
                                              FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
-  file(MAKE_DIRECTORY ${corpus})
+  set(findings ${PROJECT_BINARY_DIR}/fuzz-findings/${name})
+  file(MAKE_DIRECTORY ${corpus} ${findings})
   add_test(NAME fuzz_${name}
     COMMAND ${name} -max_total_time=${STATIC_FRICTION_FUZZ_SECONDS} -seed=1 -timeout=10 -rss_limit_mb=2048
-            -print_final_stats=1 ${corpus} ${ARGN})
+            -print_final_stats=1 -artifact_prefix=${findings}/ ${corpus} ${ARGN})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 

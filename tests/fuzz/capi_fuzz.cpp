@@ -11,23 +11,30 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace {
 
-std::vector<friction_law_law*> load_shipped_laws() {
-  std::vector<friction_law_law*> laws;
+struct LawDeleter {
+  void operator()(friction_law_law* law) const noexcept { friction_law_free(law); }
+};
+using LawHandle = std::unique_ptr<friction_law_law, LawDeleter>;
+
+std::vector<LawHandle> load_shipped_laws() {
+  std::vector<LawHandle> laws;
   for (const auto& entry : std::filesystem::directory_iterator(LAWS_DIR)) {
     friction_law_law* law = nullptr;
-    if (friction_law_load_file(entry.path().c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.push_back(law);
+    if (friction_law_load_file(entry.path().c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.emplace_back(law);
   }
   fuzz::require(!laws.empty(), "the shipped laws load");
   return laws;
 }
 
-const std::vector<friction_law_law*>& laws() {
-  static const std::vector<friction_law_law*> all = load_shipped_laws();
+// Loaded once per process and freed at exit (so that LeakSanitizer sees no leak).
+const std::vector<LawHandle>& laws() {
+  static const std::vector<LawHandle> all = load_shipped_laws();
   return all;
 }
 
@@ -143,7 +150,7 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   const auto& all = laws();
-  const friction_law_law* law = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)];
+  const friction_law_law* law = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)].get();
   if (in.ConsumeBool()) fuzz_evaluate(law, in);
   else fuzz_stick_slip(law, in);
   return 0;

@@ -1,6 +1,7 @@
 #include "friction_law/fit/sweep_results.hpp"
 
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/runtime/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -77,24 +78,15 @@ std::vector<SweepRow> read_sweep_results(const std::string& path) {
 
 namespace {
 
-// Writes `rows` under the header to a temporary file and renames it over `path`; on any failure
-// the temporary file is removed and `path` is left as it was.
+// Writes `rows` under the header through a temporary file and a rename; on any failure `path`
+// is left as it was.
 void replace_results(const std::string& path, const std::vector<SweepRow>& rows) {
-  const std::string tmp = path + ".tmp";
-  bool written = false;
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << sweep_csv_header << "\n";
-    for (const auto& r : rows) out << format_row(r) << "\n";
-    out.flush();
-    written = static_cast<bool>(out);
-  }
-  std::error_code ec;
-  if (written) std::filesystem::rename(tmp, path, ec);
-  if (!written || ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("sweep results '" + path + "' (cannot be written: disk full or no permission)", NAN,
-                     "a writable path");
+  std::string text = std::string(sweep_csv_header) + "\n";
+  for (const auto& r : rows) text += format_row(r) + "\n";
+  try {
+    runtime::write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("sweep results: ") + e.what() + " (disk full or no permission?)", NAN, "a writable path");
   }
 }
 
