@@ -2,7 +2,8 @@
 //   fe-demo SCENE.prm [--set Section/key=value]... [--output DIR]
 //   fe-demo --print-parameters      every key with its default and meaning
 // Exit codes: 0 done, 2 bad input (scene, mesh or law file), 3 the run stopped because a step
-// could not converge (the last converged state is written).
+// could not converge (the last converged state is written), 4 an output file could not be written
+// (disk full; no half-written file is left), 1 any other failure.
 #include "fe_demo/contact/law_loader.hpp"
 #include "fe_demo/solver/problem.hpp"
 #include "fe_demo/solver/scene.hpp"
@@ -54,6 +55,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fe-demo: %s\n", e.what());
   } catch (const friction_law::InputError& e) {
     std::fprintf(stderr, "fe-demo: %s\n", e.what());
+  } catch (const fe_demo::solver::OutputError& e) {
+    std::fprintf(stderr, "fe-demo: %s\n", e.what());
+    return 4;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fe-demo: error: %s\n", e.what());
+    return 1;
   }
   return 2;
 }

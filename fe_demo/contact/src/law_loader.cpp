@@ -1,10 +1,11 @@
 #include "fe_demo/contact/law_loader.hpp"
 
+#include "friction_law/runtime/json_limits.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
 #include <fstream>
-#include <sstream>
 
 namespace fe_demo::contact {
 namespace {
@@ -23,16 +24,17 @@ void require_matching_abi(const std::string& path) {
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LawLoadError(origin_of(path) + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text;
+  if (!in || !friction_law::runtime::read_json_text(in, text)) throw LawLoadError(origin_of(path) + ": cannot be read");
+  return text;
 }
 
 // The law text with its limiting displacement removed. The schema makes "delta_l" optional
 // for every kind, and its absence means "no limiting displacement", so deleting the key is
 // the whole change; the rest is checked by the C API as usual.
 std::string without_limiting_displacement(const std::string& text, const std::string& path) {
+  if (const std::string why = friction_law::runtime::json_limits_violation(text); !why.empty())
+    throw LawLoadError(origin_of(path) + ": refused: the text " + why);
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);

@@ -28,7 +28,29 @@ void read_mesh(const std::string& path, unsigned refinements, dealii::Triangulat
       throw SceneError("mesh: file '" + path + "' has a cell of material id " +
                        std::to_string(cell->material_id()) + "; valid ids are 1 (strip) and 2 (pad)");
   check_no_shared_vertices(tria);
+  check_cell_shapes(tria, path);
   tria.refine_global(refinements);
+}
+
+void check_cell_shapes(const dealii::Triangulation<2>& tria, const std::string& path) {
+  // deal.II numbers a quadrilateral's vertices lexicographically; counter-clockwise they are 0 1 3 2.
+  static constexpr unsigned ring[4] = {0, 1, 3, 2};
+  for (const auto& cell : tria.active_cell_iterators()) {
+    if (cell->n_vertices() != 4) continue;
+    const double size = cell->diameter();
+    for (unsigned k = 0; k < 4; ++k) {
+      const auto here = cell->vertex(ring[k]), next = cell->vertex(ring[(k + 1) % 4]), prev = cell->vertex(ring[(k + 3) % 4]);
+      const auto a = next - here, b = prev - here;
+      const double jacobian = a[0] * b[1] - a[1] * b[0];  // > 0 at a convex, counter-clockwise corner
+      if (!(jacobian > 1e-12 * size * size)) {
+        std::ostringstream msg;
+        msg << "mesh: file '" << path << "' has an inverted or degenerate cell (material id " << cell->material_id()
+            << ", corner at (" << here << "), corner Jacobian " << jacobian << " m^2); every quadrilateral must be "
+            << "convex with its corners counter-clockwise";
+        throw SceneError(msg.str());
+      }
+    }
+  }
 }
 
 void check_no_shared_vertices(const dealii::Triangulation<2>& tria) {

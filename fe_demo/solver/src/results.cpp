@@ -18,16 +18,29 @@
 namespace fe_demo::solver {
 namespace {
 
+// A failed write (a full disk) removes the temporary file, so the directory holds only whole files;
+// the previous file of that name, if any, stays.
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
   const std::string tmp = path + ".tmp";
+  bool written = false;
   {
     std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+    if (!out) throw OutputError("cannot create '" + tmp + "'");
     out.precision(12);
-    body(out);
-    if (!out) throw std::runtime_error("writing '" + tmp + "' failed");
+    try {
+      body(out);  // deal.II's VTU writer throws ExcIO when the stream fails
+      out.flush();
+      written = static_cast<bool>(out);
+    } catch (const std::exception&) {
+      written = false;
+    }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  if (written) std::filesystem::rename(tmp, path, ec);
+  if (!written || ec) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError("writing '" + path + "' failed (disk full or no permission?)");
+  }
 }
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) && v > 0 ? nlohmann::json(v) : nlohmann::json(); }

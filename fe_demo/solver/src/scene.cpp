@@ -21,10 +21,16 @@ using dealii::Patterns::List;
 using dealii::Patterns::Selection;
 namespace fs = std::filesystem;
 
+// Upper bounds of the open-ended keys: far beyond any forming scene, but small enough that
+// stiffness times displacement stays finite in the assembly (1e308 passed the patterns before).
+constexpr double max_modulus = 1e15;    // [Pa]
+constexpr double max_penalty = 1e20;    // [Pa/m]
+constexpr double max_length = 1e3;     // positions, displacements, radii, smoothing [m]
+
 // The normal law of a contact pair (fe_demo/contact/normal_penalty.hpp).
 void declare_penalty(ParameterHandler& prm) {
-  prm.declare_entry("penalty", "1e13", Double(1.0), "epsilon_N [Pa/m]");
-  prm.declare_entry("penalty smoothing", "0", Double(0.0),
+  prm.declare_entry("penalty", "1e13", Double(1.0, max_penalty), "epsilon_N [Pa/m]");
+  prm.declare_entry("penalty smoothing", "0", Double(0.0, max_length),
                     "s [m]: the pressure rises as a C1 quadratic over the first s of penetration (0: the plain"
                     " penalty)");
 }
@@ -46,8 +52,8 @@ void declare_friction(ParameterHandler& prm) {
 void declare_stage(ParameterHandler& prm, unsigned index) {
   prm.enter_subsection("Stage " + std::to_string(index));
   prm.declare_entry("steps", "0", Integer(0, 100000), "equal load steps of this stage (0: stage unused)");
-  prm.declare_entry("tool displacement", "0, 0", List(Double(), 2, 2), "tool displacement at the end of the stage [m]");
-  prm.declare_entry("boundary displacement", "0, 0", List(Double(), 2, 2),
+  prm.declare_entry("tool displacement", "0, 0", List(Double(-max_length, max_length), 2, 2), "tool displacement at the end of the stage [m]");
+  prm.declare_entry("boundary displacement", "0, 0", List(Double(-max_length, max_length), 2, 2),
                     "displacement of the drive boundaries at the end of the stage [m]");
   prm.leave_subsection();
 }
@@ -64,15 +70,15 @@ void declare_all(ParameterHandler& prm) {
   prm.declare_entry("contact quadrature points", "4", Integer(1, 10), "Gauss points per contact face");
   prm.leave_subsection();
   prm.enter_subsection("Strip");
-  prm.declare_entry("Young's modulus", "72e9", Double(1e3), "[Pa]");
+  prm.declare_entry("Young's modulus", "72e9", Double(1e3, max_modulus), "[Pa]");
   prm.declare_entry("Poisson's ratio", "0.33", Double(-0.99, 0.4999), "[-]");
-  prm.declare_entry("yield stress", "270e6", Double(1.0), "initial yield stress sigma_0 [Pa]");
-  prm.declare_entry("hardening saturation", "235.3e6", Double(0.0), "Voce Q [Pa]");
-  prm.declare_entry("hardening rate", "13.34", Double(0.0), "Voce b [-]");
+  prm.declare_entry("yield stress", "270e6", Double(1.0, max_modulus), "initial yield stress sigma_0 [Pa]");
+  prm.declare_entry("hardening saturation", "235.3e6", Double(0.0, max_modulus), "Voce Q [Pa]");
+  prm.declare_entry("hardening rate", "13.34", Double(0.0, 1e6), "Voce b [-]");
   prm.declare_entry("plasticity", "true", Bool(), "false: Hencky elasticity only");
   prm.leave_subsection();
   prm.enter_subsection("Pad");
-  prm.declare_entry("shear modulus", "4.52e6", Double(1.0), "G [Pa]");
+  prm.declare_entry("shear modulus", "4.52e6", Double(1.0, max_modulus), "G [Pa]");
   prm.declare_entry("Poisson's ratio", "0.49", Double(-0.99, 0.49999), "small-strain nu [-]");
   prm.declare_entry("mean dilatation", "true", Bool(), "volumetric term on the element mean of J (locking-free)");
   prm.leave_subsection();
@@ -84,8 +90,8 @@ void declare_all(ParameterHandler& prm) {
   prm.leave_subsection();
   prm.enter_subsection("Tool");
   prm.declare_entry("shape", "none", Selection("none|punch|cylinder|plane"), "rigid analytic tool");
-  prm.declare_entry("radius", "0", Double(0.0), "punch nose or cylinder radius [m]");
-  prm.declare_entry("position", "0, 0", List(Double(), 2, 2), "punch tip, cylinder centre or (0, y) of the plane [m]");
+  prm.declare_entry("radius", "0", Double(0.0, max_length), "punch nose or cylinder radius [m]");
+  prm.declare_entry("position", "0, 0", List(Double(-max_length, max_length), 2, 2), "punch tip, cylinder centre or (0, y) of the plane [m]");
   prm.leave_subsection();
   prm.enter_subsection("Rigid contact");
   prm.declare_entry("frictional boundaries", "", List(Integer(0, 255)), "boundary ids touching the tool with friction");

@@ -18,4 +18,9 @@ void read_mesh(const std::string& path, unsigned refinements, dealii::Triangulat
 // Throws SceneError with the vertex position when one is found.
 void check_no_shared_vertices(const dealii::Triangulation<2>& tria);
 
+// Every quadrilateral convex with counter-clockwise corners (a positive Jacobian at each corner):
+// an inverted or collapsed cell of the mesh file would give a singular or negative volume at the
+// first assembly. Throws SceneError naming the file, the material id and the corner.
+void check_cell_shapes(const dealii::Triangulation<2>& tria, const std::string& path);
+
 }  // namespace fe_demo::solver

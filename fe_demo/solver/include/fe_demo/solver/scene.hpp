@@ -17,6 +17,13 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown when a result file cannot be written (a full disk, no permission); nothing half-written
+// is left under the file's name.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 enum class ToolShape { none, punch, cylinder, plane };
 
 struct FrictionScene {
