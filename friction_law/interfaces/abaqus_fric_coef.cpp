@@ -12,6 +12,8 @@
 // no PNEWDT. A bad PROPS or a missing law gives 0 at every point.
 #include "abaqus_common.hpp"
 
+#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
+
 #include <cstddef>
 
 extern "C" FRICTION_LAW_API void fric_coef_(

@@ -20,6 +20,8 @@
 // nFricDir, nProps, props, fStickForce, fNormal, areaCont.
 #include "abaqus_common.hpp"
 
+#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
+
 #include <cstddef>
 
 extern "C" FRICTION_LAW_API void vfriction_(

@@ -11,24 +11,6 @@
 #include <cstring>
 #include <vector>
 
-extern "C" {
-void fric_coef_(double* fcoef, double* fcoef_deriv, const int* nblock, const int* nprops, const int* ntemp,
-                const int* nfields, const int* jflags, const double* rdata, const char* surfint, const char* surfslv,
-                const char* surfmst, const double* props, const double* sliprate, const double* pressure,
-                const double* tempavg, const double* fieldavg, std::size_t surfint_len, std::size_t surfslv_len,
-                std::size_t surfmst_len);
-void vfriction_(double* ftangential, double* state, const int* nblock, const int* nblockanal, const int* nblockedge,
-                const int* nnodstate, const int* nnodslv, const int* nnodmst, const int* nfricdir, const int* ndir,
-                const int* nstates, const int* nprops, const int* ntemp, const int* nfields, const int* jflags,
-                const double* rdata, const char* surfint, const char* surfslv, const char* surfmst,
-                const int* jconslvuid, const int* jconmstuid, const double* props, const double* dslipfric,
-                const double* fstickforce, const double* ftangprev, const double* fnormal, const double* areacont,
-                const double* dircosn, const double* dircossl, const double* shapeslv, const double* shapemst,
-                const double* coordslv, const double* coordmst, const double* velslv, const double* velmst,
-                const double* tempslv, const double* tempmst, const double* fieldslv, const double* fieldmst,
-                std::size_t surfint_len, std::size_t surfslv_len, std::size_t surfmst_len);
-}
-
 namespace {
 
 // PROPS: R_a, E, policy, mu_d/mu_s, delta_min, each mostly valid and sometimes anything.

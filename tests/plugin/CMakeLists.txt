@@ -15,6 +15,12 @@ target_compile_definitions(plugin_capi_tests PRIVATE
   LAWS_DIR="${FRICTION_LAW_LAWS_DIR}" TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(plugin_capi_tests DISCOVERY_TIMEOUT 60)
 
+# VFRICTION with a law whose tau_s * area overflows (mu_s = 2), loaded through FRICTION_LAW_FILE.
+add_executable(plugin_vfriction_overflow_tests vfriction_overflow_test.cpp)
+target_link_libraries(plugin_vfriction_overflow_tests PRIVATE static_friction_plugin GTest::gtest_main project_warnings)
+gtest_discover_tests(plugin_vfriction_overflow_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "FRICTION_LAW_FILE=${PROJECT_SOURCE_DIR}/tests/fuzz/data/abaqus_law.json")
+
 # nm -D lists exactly exported_symbols.txt; the NEEDED entries are libc, libm, libstdc++, libgcc_s.
 add_test(NAME plugin_exported_symbols_and_dependencies
   COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:static_friction_plugin> -DNM=${CMAKE_NM}
