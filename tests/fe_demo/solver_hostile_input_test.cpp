@@ -46,10 +46,11 @@ std::string one_cell_mesh(const std::string& dir, const std::string& nodes, cons
 } // namespace
 
 TEST(FeHostileInput, ExtremeSceneValuesExitTwoNamingTheKey) {
-  for (const std::string set : {"Strip/Young's modulus=1e308", "Pad/shear modulus=-4e6", "Tool/position=0, 1e300",
-                                "Loading/Stage 1/boundary displacement=0, nan", "Rigid contact/penalty=inf",
-                                "Loading/Stage 1/steps=99999999999", "refinements=-1"}) {
-    const DemoRun r = fe_demo(sliding_scene + " --set '" + set + "'");
+  for (const char* text : {"Strip/Young's modulus=1e308", "Pad/shear modulus=-4e6", "Tool/position=0, 1e300",
+                           "Loading/Stage 1/boundary displacement=0, nan", "Rigid contact/penalty=inf",
+                           "Loading/Stage 1/steps=99999999999", "refinements=-1"}) {
+    const std::string set = text;
+    const DemoRun r = fe_demo(sliding_scene + " --set \"" + set + "\"");  // one key has an apostrophe
     EXPECT_EQ(r.status, 2) << set << "\n" << r.output;
     const std::string key = set.substr(set.rfind('/') + 1, set.find('=') - set.rfind('/') - 1);
     EXPECT_NE(r.output.find(key), std::string::npos) << set << "\n" << r.output;
@@ -86,7 +87,7 @@ TEST(FeHostileInput, UnreadableLawFileExitsTwoNamingIt) {
   const std::string dir = scratch("bad-law");
   std::filesystem::create_directories(dir + "/law_is_a_directory.json");
   std::ofstream(dir + "/deep.json") << std::string(100000, '[') << std::string(100000, ']');
-  for (const std::string law : {dir + "/law_is_a_directory.json", dir + "/deep.json"}) {
+  for (const std::string& law : {dir + "/law_is_a_directory.json", dir + "/deep.json"}) {
     const DemoRun r = fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + law + "' --output " + dir + "/out");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find(law), std::string::npos) << r.output;

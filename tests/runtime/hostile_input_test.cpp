@@ -81,11 +81,15 @@ TEST(StickTractionBound, HoldsWhenTheStiffnessIsSubnormal) {
           in.slip_increment = {each, n == 2 ? each : 0.0};
           StickSlipResult r;
           ASSERT_EQ(update_stick_slip(n, in, SlipState{}, r, settings), UpdateStatus::ok);
-          if (n == 1) EXPECT_EQ(r.branch, Branch::stick);
+          if (n == 1) {
+            EXPECT_EQ(r.branch, Branch::stick);
+          }
           const double magnitude = std::hypot(r.traction[0], r.traction[1]);
           EXPECT_LE(magnitude, r.traction_limit * (1.0 + 4 * std::numeric_limits<double>::epsilon()))
               << "tau_s " << tau_s << " delta " << delta << " n " << n << " f " << f;
-          if (n == 1) EXPECT_LE(std::fabs(r.traction[0]), r.traction_limit);
+          if (n == 1) {
+            EXPECT_LE(std::fabs(r.traction[0]), r.traction_limit);
+          }
         }
       }
     }
