@@ -5,7 +5,6 @@
 // own built-in Coulomb doing the same job inline (the baseline a user compares against).
 // Results: docs/performance-plugin.md.
 #include "friction_law/abaqus_fric.h"
-#include "friction_law/abaqus_vfriction.h"
 #include "friction_law/friction_law.h"
 #include "friction_law/runtime/law.hpp"
 

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libgsl-dev libfftw3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gfortran valgrind
+  clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes of the fuzz stage (scripts/fuzz_smoke.sh)
   gnuplot-nox fonts-dejavu-core python3
   python3-numpy python3-matplotlib python3-venv python3-setuptools python3-wheel  # Python bindings
   file  # CPack's Debian generator finds the binaries for dpkg-shlibdeps with it

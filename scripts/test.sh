@@ -10,3 +10,4 @@ ctest --test-dir build --output-on-failure -j2
 cmake --preset dev >/dev/null
 cmake --build --preset dev
 ctest --preset dev
+bash scripts/fuzz_smoke.sh

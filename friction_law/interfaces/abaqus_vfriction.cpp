@@ -20,7 +20,7 @@
 // nFricDir, nProps, props, fStickForce, fNormal, areaCont.
 #include "abaqus_common.hpp"
 
-#include "friction_law/abaqus_vfriction.h"  // the definition below must match this declaration
+#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
 
 #include <algorithm>
 #include <cstddef>
@@ -68,9 +68,7 @@ extern "C" FRICTION_LAW_API void vfriction_(
       if (law != nullptr && fn > 0.0 && area > 0.0) {
         const int status = e[i].status;
         if (status >= 0) {
-          const double limit = e[i].tau_s * area, stick = fstickforce[k];
-          force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
-          if (!(force >= 0.0)) force = 0.0;
+          force = friction_law::abaqus::friction_force(e[i].tau_s * area, fstickforce[k]);
         } else {
           friction_law::abaqus::report("VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
                                                         ? "a point outside the law's validity box (policy 2 = error) got zero friction"

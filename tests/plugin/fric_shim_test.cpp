@@ -3,7 +3,6 @@
 // over a block longer than its evaluation chunks. Every test
 // uses the same law (the shim loads it once per process), so the suite also runs as one process.
 #include "friction_law/abaqus_fric.h"
-#include "friction_law/abaqus_vfriction.h"
 #include "friction_law/friction_law.h"
 
 #include <gtest/gtest.h>
@@ -119,6 +118,21 @@ TEST(VFrictionShim, LongBlockGivesEveryPointItsForce) {
     EXPECT_EQ(ftangential[2 * k], -expected) << k;
     EXPECT_EQ(ftangential[2 * k + 1], 0.0) << k;
   }
+}
+
+// SED = tau * gamma_e / 2 overflows although tau and gamma_e are finite (delta_min = 1e300 m, a
+// stretch of 1e299 m, p = 1e12 Pa): FRIC asks for a cut-back and writes nothing, no SED = inf.
+TEST(FricShim, OverflowingElasticEnergyRequestsACutBackAndWritesNothing) {
+  use_test_law();
+  FricCall c;
+  c.props[4] = 1e300;
+  c.press = 1e12;
+  c.statev[0] = 1e299;
+  const FricCall before = c;
+  c.run();
+  EXPECT_EQ(c.pnewdt, 0.5);
+  c.pnewdt = 1.0;
+  EXPECT_EQ(std::memcmp(&c, &before, sizeof c), 0);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "friction_law/fit/sweep_results.hpp"
 
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/runtime/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -80,36 +81,44 @@ std::vector<SweepRow> read_sweep_results(const std::string& path) {
   return read_rows(path, torn);
 }
 
-SweepResultsWriter::SweepResultsWriter(const std::string& path) : path_(path) {
-  if (!std::filesystem::exists(path_) || std::filesystem::file_size(path_) == 0) {
-    const std::string tmp = path_ + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc);
-      out << sweep_csv_header << "\n";
-      if (!out) throw InputError("sweep results '" + path_ + "' (cannot be written)", NAN, "a writable path");
-    }
-    std::filesystem::rename(tmp, path_);
+namespace {
+
+// Writes `rows` under the header through a temporary file and a rename; on any failure `path`
+// is left as it was.
+void replace_results(const std::string& path, const std::vector<SweepRow>& rows) {
+  std::string text = std::string(sweep_csv_header) + "\n";
+  for (const auto& r : rows) text += format_row(r) + "\n";
+  try {
+    runtime::write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("sweep results: ") + e.what() + " (disk full or no permission?)", NAN, "a writable path");
   }
 }
 
+} // namespace
+
+SweepResultsWriter::SweepResultsWriter(const std::string& path) : path_(path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path_, ec) || std::filesystem::file_size(path_, ec) == 0) replace_results(path_, {});
+}
+
 void SweepResultsWriter::append(const SweepRow& row) {
+  std::error_code ec;
+  const auto size_before = std::filesystem::file_size(path_, ec);
   std::ofstream out(path_, std::ios::app);
   out << format_row(row) << "\n";
   out.flush();
-  if (!out) throw InputError("sweep results '" + path_ + "' (write failed)", NAN, "a writable path");
+  if (out) return;
+  out.close();
+  // A disk that fills mid-row leaves part of a line: cut it off, so the file holds whole rows only.
+  if (!ec) std::filesystem::resize_file(path_, size_before, ec);
+  throw InputError("sweep results '" + path_ + "' (write failed: disk full?)", NAN, "a writable path");
 }
 
 void repair_sweep_results(const std::string& path) {
   bool torn = false;
   const auto rows = read_rows(path, torn);
-  if (!torn) return;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << sweep_csv_header << "\n";
-    for (const auto& r : rows) out << format_row(r) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
+  if (torn) replace_results(path, rows);
 }
 
 } // namespace friction_law::fit
