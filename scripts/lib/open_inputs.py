@@ -58,6 +58,10 @@ INPUTS = {
                  [("%d² (L = %d µm)" % (n, n), n, surface(n, 1e-6, 4)) for n in (64, 128, 256, 512)]),
     "surfaces": ("random surfaces per grid point", True, ALL_MODELS,
                  [("%d per point" % k, k, {"surfaces_per_point": k}) for k in (1, 2, 4, 8)]),
+    "surface_draws": ("surfaces per grid point: common shapes or a new surface for every task", False, ALL_MODELS,
+                      [("%s, %d per point" % ("new surface per task" if new else "common shapes", k), 0,
+                        {"surfaces_per_point": k, "independent_surfaces": new})
+                       for new, k in ((False, 4), (True, 4), (True, 8))]),
     "single_asperity_loading": ("single-asperity loading F_t = c_1 t^{c_2} (statistical model)", False, ["statistical"],
                                 [("c1 = %g N/s^c2, c2 = %g" % (c1, c2), 0, {"loading": {"c1": c1, "c2": c2}})
                                  for c1, c2 in ((1e-6, 1.0), (1e-5, 1.0), (1e-4, 1.0), (1e-5, 0.5), (1e-5, 2.0))]),
