@@ -109,8 +109,12 @@ def run_variant(exe, folder, tag, config, threads):
     return f
 
 
+def exponent(x):
+    return ("%.2f" % x).replace("-0.00", "0.00")
+
+
 def pair(f, a, b):
-    return "%.2f / %.2f" % (f[a], f[b])
+    return "%s / %s" % (exponent(f[a]), exponent(f[b]))
 
 
 def table(title, rows):
