@@ -109,6 +109,13 @@ def run_variant(exe, folder, tag, config, threads):
     return f
 
 
+def plain(title):
+    """A gnuplot axis title as plain text for the tables."""
+    for markup, text in (("{/Symbol b}", "β"), ("{/Symbol m}", "µ"), ("{/Symbol d}", "δ"), ("c_1 t^{c_2}", "c1 t^c2")):
+        title = title.replace(markup, text)
+    return title
+
+
 def exponent(x):
     return ("%.2f" % x).replace("-0.00", "0.00")
 
@@ -201,7 +208,7 @@ def study(exe, data, figures, name, threads, terminal):
         text += "".join(" ".join(repr(v) for v in row) + "\n" for row in columns[m])
         write_atomic(os.path.join(folder, m + ".dat"), text)
     rows.append(("thesis (Table 7.1, eq. 7.1-7.4)", "–", THESIS))
-    md = table(axis.split(" (")[0].replace("{/Symbol b}", "β").replace("{/Symbol m}", "µ"), rows)
+    md = table(plain(axis.split(" (")[0]), rows)
     write_atomic(os.path.join(data, name + ".md"), md)
     print(md)
     figure(folder, figures, name, axis, numeric, models, variants, terminal)
