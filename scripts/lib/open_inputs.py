@@ -62,6 +62,10 @@ INPUTS = {
                       [("%s, %d per point" % ("new surface per task" if new else "common shapes", k), 0,
                         {"surfaces_per_point": k, "independent_surfaces": new})
                        for new, k in ((False, 4), (True, 4), (True, 8))]),
+    "modulus_range": ("range of the swept modulus E", False, ALL_MODELS,
+                      [("E = %g-%g MPa (%d values)" % (lo / 1e6, hi / 1e6, n), 0,
+                        {"modulus": {"min": lo, "max": hi, "count": n}})
+                       for lo, hi, n in ((6.75e6, 27e6, 3), (6.75e6, 54e6, 4), (3.375e6, 54e6, 5))]),
     "single_asperity_loading": ("single-asperity loading F_t = c_1 t^{c_2} (statistical model)", False, ["statistical"],
                                 [("c1 = %g N/s^c2, c2 = %g" % (c1, c2), 0, {"loading": {"c1": c1, "c2": c2}})
                                  for c1, c2 in ((1e-6, 1.0), (1e-5, 1.0), (1e-4, 1.0), (1e-5, 0.5), (1e-5, 2.0))]),
