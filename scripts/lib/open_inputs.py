@@ -62,6 +62,11 @@ INPUTS = {
                       [("%s, %d per point" % ("new surface per task" if new else "common shapes", k), 0,
                         {"surfaces_per_point": k, "independent_surfaces": new})
                        for new, k in ((False, 4), (True, 4), (True, 8))]),
+    "roughness_range": ("range of the swept roughness R_a", False, ALL_MODELS,
+                        [("R_a = %.2g-%.2g µm (%d values)" % (lo * 1e6, hi * 1e6, n), 0,
+                          {"roughness": {"min": lo, "max": hi, "count": n}})
+                         for lo, hi, n in ((0.6e-6 / 2 ** 0.5, 0.6e-6 * 2 ** 0.5, 3), (0.3e-6, 1.2e-6, 3),
+                                           (0.15e-6, 2.4e-6, 5))]),
     "modulus_range": ("range of the swept modulus E", False, ALL_MODELS,
                       [("E = %g-%g MPa (%d values)" % (lo / 1e6, hi / 1e6, n), 0,
                         {"modulus": {"min": lo, "max": hi, "count": n}})
