@@ -6,10 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -41,6 +48,27 @@ std::string one_cell_mesh(const std::string& dir, const std::string& nodes, cons
   std::ofstream(msh) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n" << nodes
                      << "$EndNodes\n$Elements\n1\n1 3 2 2 2 " << order << "\n$EndElements\n";
   return msh;
+}
+
+// Serves `text` once through the FIFO `path` and removes the path as soon as the reader has the
+// text: the reader has opened the FIFO when the writer's open succeeds. Gives up after 120 s
+// without a reader (the demo failed before it read its law), so a failing run cannot hang the test.
+void serve_once_then_remove(const std::string& path, const std::string& text) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int fd = -1;
+  while ((fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK)) < 0 && errno == ENXIO &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (fd >= 0) {
+    ::fcntl(fd, F_SETFL, 0);  // blocking writes from here on
+    for (std::size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+  }
+  std::filesystem::remove(path);
 }
 
 } // namespace
@@ -92,6 +120,29 @@ TEST(FeHostileInput, UnreadableLawFileExitsTwoNamingIt) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find(law), std::string::npos) << r.output;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// A law file that goes missing while the run goes on: the demo reads its law once, at start-up, so
+// the run completes on the law it read, with the history of a run whose law file stayed in place.
+TEST(FeHostileInput, LawFileRemovedDuringTheRunLeavesTheRunUnchanged) {
+  const std::string dir = scratch("law-vanishes");
+  std::filesystem::create_directories(dir);
+  const std::string law = source + "/friction_law/laws/coulomb_0.3.json";
+  const DemoRun reference =
+      fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + law + "' --output " + dir + "/reference");
+  ASSERT_EQ(reference.status, 0) << reference.output;
+
+  const std::string fifo = dir + "/law.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread server(serve_once_then_remove, fifo, read_text(law));
+  const DemoRun r = fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + fifo + "' --output " + dir + "/run");
+  server.join();
+  EXPECT_FALSE(std::filesystem::exists(fifo));
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string history = read_text(dir + "/run/history.csv");
+  EXPECT_FALSE(history.empty());
+  EXPECT_EQ(history, read_text(dir + "/reference/history.csv"));
   std::filesystem::remove_all(dir);
 }
 
