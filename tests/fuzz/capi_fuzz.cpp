@@ -1,13 +1,20 @@
 // The C API's evaluation and stick/slip update, scalar and array, over every shipped law: a
 // success status carries finite values, |tau| <= the traction limit, dissipation >= 0 and the
-// history sums only grow; a failure leaves the outputs untouched; an array call equals the scalar
-// calls bit for bit (docs/reliability.md).
+// history sums only grow; a failure leaves the outputs untouched; an array call gives the scalar
+// calls' statuses and branches, and their values bit for bit where it takes the scalar path (per-point
+// R_a and E, Coulomb laws) and within the documented tolerance where it takes the SIMD batch
+// (friction_law.h, docs/reliability.md).
 #include "fuzz_inputs.hpp"
 #include "fuzz_invariants.hpp"
 
 #include "friction_law/friction_law.h"
+#include "friction_law/runtime/law.hpp"  // batch_tolerance
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -43,6 +50,66 @@ int any_policy(FuzzedDataProvider& in) { return in.ConsumeIntegralInRange<int>(-
 
 bool same_bits(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
 
+// Both sides of a failed comparison, for the finding's log.
+void print_pair(const char* what, const friction_law_evaluation& a, const friction_law_evaluation& b) {
+  std::fprintf(stderr, "%s: array status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n"
+                       "       scalar status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n",
+               what, a.status, a.in_range, a.mu_s, a.tau_s, a.delta_l, a.dmu_dp, a.dtau_dp, a.ddelta_dp, b.status,
+               b.in_range, b.mu_s, b.tau_s, b.delta_l, b.dmu_dp, b.dtau_dp, b.ddelta_dp);
+}
+
+bool is_coulomb(const friction_law_law* law) {
+  friction_law_description d;
+  return friction_law_describe(law, &d) == FRICTION_LAW_OK && d.kind == FRICTION_LAW_KIND_COULOMB;
+}
+
+// |x - y| within `tolerance` relative to `scale`, or a few subnormal steps (a subnormal result holds
+// fewer significant bits than any relative tolerance asks for).
+bool near(double x, double y, double tolerance, double scale) {
+  return std::abs(x - y) <= tolerance * scale + 4 * std::numeric_limits<double>::denorm_min();
+}
+
+// Every value of `a` near `b`'s, relative to the largest magnitude of the group.
+bool group_close(std::initializer_list<double> a, std::initializer_list<double> b, double tolerance) {
+  double scale = 0.0;
+  for (double y : b) scale = std::max(scale, std::abs(y));
+  for (auto x = a.begin(), y = b.begin(); x != a.end(); ++x, ++y)
+    if (!near(*x, *y, tolerance, scale)) return false;
+  return true;
+}
+
+// The batch's evaluation against the scalar one (friction_law_evaluate_array's contract): equal
+// statuses and in_range; each value within batch_tolerance, d tau/dp relative to mu_s as well
+// (d tau/dp = mu_s + p_n d mu/dp cancels).
+bool batch_close(const friction_law_evaluation& a, const friction_law_evaluation& b) {
+  constexpr double tol = friction_law::runtime::batch_tolerance;
+  if (a.status != b.status || a.in_range != b.in_range) return false;
+  const double dtau_scale = std::max(std::abs(b.dtau_dp), std::abs(b.mu_s));
+  return group_close({a.mu_s}, {b.mu_s}, tol) && group_close({a.tau_s}, {b.tau_s}, tol) &&
+         group_close({a.delta_l}, {b.delta_l}, tol) && group_close({a.dmu_dp}, {b.dmu_dp}, tol) &&
+         near(a.dtau_dp, b.dtau_dp, tol, dtau_scale) && group_close({a.ddelta_dp}, {b.ddelta_dp}, tol);
+}
+
+// The stick/slip array against the scalar calls (friction_law_stick_slip_array's contract): equal
+// branches, statuses and flags; each group of values within 1e-13 of its largest magnitude.
+bool update_close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
+  constexpr double tol = 1e-13;
+  if (a.branch != b.branch || a.law_status != b.law_status || a.state.sliding != b.state.sliding) return false;
+  return group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit},
+                     tol) &&
+         group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}, tol) &&
+         group_close({a.plastic_slip[0], a.plastic_slip[1], a.state.elastic_slip[0], a.state.elastic_slip[1],
+                      a.state.accumulated_slip},
+                     {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1],
+                      b.state.accumulated_slip},
+                     tol) &&
+         group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
+                     {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}, tol) &&
+         group_close({a.dissipation_increment, a.state.dissipation}, {b.dissipation_increment, b.state.dissipation},
+                     tol) &&
+         group_close({a.mu_s}, {b.mu_s}, tol);
+}
+
 void check_values(int status, const friction_law_evaluation& v) {
   if (status < 0) return;
   fuzz::require(fuzz::all_finite({v.mu_s, v.tau_s, v.delta_l, v.dmu_dp, v.dtau_dp, v.ddelta_dp}),
@@ -76,8 +143,17 @@ void fuzz_evaluate(const friction_law_law* law, FuzzedDataProvider& in) {
     if (s < 0 && expected_first == FRICTION_LAW_OK) expected_first = s;
   }
   fuzz::require(first == expected_first, "evaluate_array returns the first failing scalar status");
-  fuzz::require(same_bits(array.data(), scalar.data(), n * sizeof(friction_law_evaluation)),
-                "evaluate_array equals the scalar calls bit for bit");
+  const bool scalar_path = nr > 1 || is_coulomb(law);  // one value of R_a and E (nr = 1) takes the batch
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool ok = scalar_path ? same_bits(&array[i], &scalar[i], sizeof array[i]) : batch_close(array[i], scalar[i]);
+    if (!ok) {
+      std::fprintf(stderr, "point %zu of %zu: p %.17g R_a %.17g E %.17g policy %d shared %d\n", i, n, p[i],
+                   r[shared_surface ? 0 : i], e[shared_surface ? 0 : i], policy, shared_surface ? 1 : 0);
+      print_pair("evaluate", array[i], scalar[i]);
+    }
+    fuzz::require(ok, scalar_path ? "evaluate_array on the scalar path equals the scalar calls bit for bit"
+                                  : "evaluate_array's batch is within batch_tolerance of the scalar calls");
+  }
   fuzz::require(same_bits(&ca, &cs, sizeof ca), "evaluate_array counts as the scalar calls do");
 }
 
@@ -141,8 +217,14 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
   if (first == FRICTION_LAW_INVALID_ARGUMENT && expected_first == FRICTION_LAW_INVALID_ARGUMENT) return;
   fuzz::require(first == expected_first, "stick_slip_array returns the first failing scalar status");
   fuzz::require(array_status == scalar_status, "stick_slip_array statuses equal the scalar ones");
-  fuzz::require(same_bits(array.data(), scalar.data(), count * sizeof blank),
-                "stick_slip_array equals the scalar calls bit for bit");
+  for (std::size_t i = 0; i < count; ++i) {
+    if (array_status[i] < 0)
+      fuzz::require(same_bits(&array[i], &blank, sizeof blank), "stick_slip_array: a failure leaves the result untouched");
+    else if (is_coulomb(law))
+      fuzz::require(same_bits(&array[i], &scalar[i], sizeof blank), "stick_slip_array with Coulomb equals the scalar calls bit for bit");
+    else
+      fuzz::require(update_close(array[i], scalar[i]), "stick_slip_array is within its tolerance of the scalar calls");
+  }
 }
 
 } // namespace
