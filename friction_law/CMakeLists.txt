@@ -1,9 +1,18 @@
+# friction_law_errors: the error vocabulary (InputError, NumericalError, the range checks;
+# friction_law/errors/input_error.hpp). Standard library only, at the bottom of the graph, so
+# that code outside the model (the demo's contact kernels and materials) reports bad input the
+# same way without linking the model and its GSL and FFTW.
+add_library(friction_law_errors STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/errors/input_error.cpp)
+target_include_directories(friction_law_errors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(friction_law_errors PRIVATE project_warnings)
+set_target_properties(friction_law_errors PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # friction_law_model: the physics of the thesis (chapters 3-5). May use Eigen and GSL.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp)
 add_library(friction_law_model STATIC ${MODEL_SOURCES})
 target_include_directories(friction_law_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(friction_law_model
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen friction_law_errors
   PRIVATE GSL::gsl PkgConfig::FFTW3 project_warnings)
 set_target_properties(friction_law_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -6,7 +6,7 @@
 #include "fe_demo/contact/law_loader.hpp"
 #include "fe_demo/solver/problem.hpp"
 #include "fe_demo/solver/scene.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cstdio>
 #include <iostream>

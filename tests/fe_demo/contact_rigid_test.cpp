@@ -4,7 +4,7 @@
 #include "contact_support.hpp"
 
 #include "fe_demo/contact/rigid_contact.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <gtest/gtest.h>
 

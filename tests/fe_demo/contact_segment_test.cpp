@@ -6,7 +6,7 @@
 
 #include "fe_demo/contact/master_search.hpp"
 #include "fe_demo/contact/segment_contact.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 #include "fe_demo/contact/law_loader.hpp"
 #include "fe_demo/contact/rigid_surface.hpp"
 #include "fe_demo/contact/vec2.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <gtest/gtest.h>
 

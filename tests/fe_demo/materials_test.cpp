@@ -4,7 +4,7 @@
 #include "fe_demo/materials/neo_hookean.hpp"
 #include "fe_demo/materials/spectral.hpp"
 #include "fe_demo/materials/voce_hardening.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include "fe_demo/contact/contact_activity.hpp"
 
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 
 #include "fe_demo/materials/radial_return.hpp"
 #include "fe_demo/materials/spectral.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "fe_demo/materials/tensor.hpp"
 
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cmath>
 #include <sstream>
