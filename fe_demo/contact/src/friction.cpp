@@ -1,6 +1,6 @@
 #include "fe_demo/contact/friction.hpp"
 
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -49,14 +49,6 @@ FrictionResponse frictionless(double pressure, double slip_increment,
   return r;
 }
 
-// mu_s(p) for the output; 0 for an open contact (the update does not read the law there).
-double static_coefficient(const FrictionSettings& s, double pressure) {
-  if (!(pressure > 0.0)) return 0.0;
-  friction_law_evaluation e{};
-  friction_law_evaluate(s.law, pressure, s.contact.R_a, s.contact.E, s.contact.policy, &e, nullptr);
-  return e.status >= 0 ? e.mu_s : 0.0;
-}
-
 } // namespace
 
 FrictionSettings make_friction_settings(const friction_law_law* law, double R_a, double E) {
@@ -86,7 +78,7 @@ FrictionResponse update_friction(const FrictionSettings& settings, double pressu
   r.state = out.state;
   r.branch = out.branch;
   r.law_status = out.law_status;
-  r.mu = static_coefficient(settings, pressure);
+  r.mu = out.mu_s;  // the law at p, from the same call (0 when open)
   r.dissipation_increment = out.dissipation_increment;
   return r;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The friction of one contact point: the one-direction (NFDIR = 1) stick/slip update of the
-// C API (docs/theory/stick-slip.md), from the committed state of the point.
+// C API (docs/theory/stick-slip.md), from the committed state of the point. One
+// friction_law_stick_slip call per point and Newton iteration gives everything, mu_s included.
 //
 // Sign convention (the C API's): `traction` is the spring force tau = k_t gamma_e along the
 // slip direction t, so tau has the sign of the slip of the slave relative to the master. The
