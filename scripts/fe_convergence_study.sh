@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mesh and step-size convergence of the formed radius on the default scene, Coulomb 0.3 on the
-# strip-pad pair (docs/fe-demo.md, "Convergence"): the scene's own mesh and two finer ones made
+# strip-pad pair (docs/fe-demo-tuning-log.md, "Convergence"): the scene's own mesh and two finer ones made
 # from meshes/strip_bending.geo with gmsh, the two coarser at half the step size as well. On
 # each mesh the thesis law (without delta_l) runs too, so that the table shows whether the
 # difference between the two models is converged, not only each radius. Three more runs refine

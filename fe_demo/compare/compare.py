@@ -27,7 +27,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LAWS = os.path.join(ROOT, "friction_law", "laws")
 FRICTION = "Deformable contact/Friction/"
-WITH_DELTA_L_FLOOR = "1e-7"  # delta_min [m] of the models with the law's delta_l
+DELTA_MIN_WITH_DELTA_L = "1e-7"  # delta_min [m] of the models with the law's delta_l
 
 
 def write_atomically(path, text):
@@ -74,7 +74,7 @@ def run_model(args, name, law, with_delta, log):
     if with_delta and law_has_delta_l(law):
         # The C API floors delta_l at delta_min: the scene's 2.5 um, meant for the laws without
         # delta_l, would hide the laws' own delta_l (0.2-1.7 um), so these models use 0.1 um.
-        overrides.append(FRICTION + "regularisation slip=" + WITH_DELTA_L_FLOOR)
+        overrides.append(FRICTION + "delta_min=" + DELTA_MIN_WITH_DELTA_L)
     # What the run depends on: a finished run is reused only if none of it changed.
     inputs = json.dumps({"scene": os.path.abspath(args.scene), "scene_sha256": file_digest(args.scene),
                          "law_sha256": file_digest(law) if law != "none" else None,

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Hertz verification: rigid cylinder on the pad rubber, plane strain (fe_demo/scenes/hertz.prm).
 
-Reads an fe-demo output directory (run with Solver/output every = 1), fits the Hertz ellipse
+Reads an fe-demo output directory (run with Output/every = 1), fits the Hertz ellipse
 p^2 = p0^2 (1 - x^2/a^2) to the contact pressures of every step, divides a and p0 by Hertz's
 values at that step's load, interpolates those ratios to the target load P = 1 N/mm on the full
 cylinder and compares: |a/a_H - 1| and |p0/p0_H - 1| within the tolerance. Why ratios: a and p0

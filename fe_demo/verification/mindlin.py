@@ -84,7 +84,7 @@ def main():
         "a_fit": best["a"], "p0_fit": best["p0"], "c": best["c"], "stick_zone_centre": best["c_centre"],
         "a_hertz": a_h, "p0_hertz": p0_h, "dundurs_beta": johnson.dundurs_beta(nu),
         "dofs": run.summary["dofs"], "wall_time": run.summary["wall_time"],
-        "regularisation_slip": run.number("Rigid contact/Friction/regularisation slip"),
+        "delta_min": run.number("Rigid contact/Friction/delta_min"),
         "steps": [{k: s[k] for k in ("step", "Q", "P", "ratio", "a", "c", "c_over_a", "c_centre")} for s in steps],
         "method": "c: half-width of the run of active non-sliding Gauss points around x = 0 (edges halfway "
                   "to the first sliding neighbours); a: ellipse fit of p^2; at the step nearest the target Q/(mu P)",

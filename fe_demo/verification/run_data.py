@@ -60,11 +60,11 @@ class Run:
         return float(self.parameter(path))
 
     def contact_points(self, step, pair_name="rigid", label=None):
-        """The contact Gauss points after converged step `step` (needs Solver/output every = 1),
+        """The contact Gauss points after converged step `step` (needs Output/every = 1),
         or of the table contact_<label>.csv (e.g. label "stage_2", written at every stage end)."""
         path = os.path.join(self.directory, f"contact_{label or f'step_{step}'}.csv")
         if not os.path.exists(path):
-            raise SystemExit(f"{path} missing: run the scene with Solver/output every = 1")
+            raise SystemExit(f"{path} missing: run the scene with Output/every = 1")
         return [p for p in read_csv(path) if p["pair"] == pair_name]
 
     def contact_length(self, points):

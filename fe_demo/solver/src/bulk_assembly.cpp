@@ -7,7 +7,7 @@
 #include "fe_demo/solver/problem.hpp"
 
 #include "fe_demo/materials/tensor.hpp"
-#include "friction_law/model/input_error.hpp"
+#include "friction_law/errors/input_error.hpp"
 #include "fe_demo/solver/mesh.hpp"
 
 #include <deal.II/fe/fe_values.h>
@@ -152,7 +152,7 @@ void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std
   for (unsigned q = 0; q < nq; ++q) {
     const PadPoint& p = pts[q];
     const double w = fev.JxW(q);
-    const double pressure = scene_.pad_mean_dilatation ? dU(Jbar) : dU(p.J);
+    const double pressure = scene_.pad.mean_dilatation ? dU(Jbar) : dU(p.J);
     const Matrix2d P = p.P_dev + pressure * p.JFinvT;
     const Eigen::Matrix4d A = p.A_dev + pressure * p.A_J;
     std::vector<double> g_q(n);
@@ -166,10 +166,10 @@ void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j) {
         k(i, j) += contract(fev.shape_grad(i, q), comp[i], A, fev.shape_grad(j, q), comp[j]) * w;
-        if (!scene_.pad_mean_dilatation) k(i, j) += d2U(p.J) * g_q[i] * g_q[j] / w;
+        if (!scene_.pad.mean_dilatation) k(i, j) += d2U(p.J) * g_q[i] * g_q[j] / w;
       }
   }
-  if (with_matrix && scene_.pad_mean_dilatation)
+  if (with_matrix && scene_.pad.mean_dilatation)
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j) k(i, j) += d2U(Jbar) * Gi[i] * Gi[j] / volume;
 }

@@ -33,7 +33,7 @@ void record(ContactPoint& p, const Result& res) {
   p.has_partner = true;
 }
 
-Tool current_tool(const ToolScene& tool, const Eigen::Vector2d& displacement) {
+Tool current_tool(const ToolParameters& tool, const Eigen::Vector2d& displacement) {
   const Eigen::Vector2d p = Eigen::Vector2d(tool.position[0], tool.position[1]) + displacement;
   switch (tool.shape) {
     case ToolShape::punch: return contact::PunchSurface{tool.radius, p.y()};

@@ -28,7 +28,7 @@ LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
 void ContactProblem::report_progress(unsigned stage, double fraction, unsigned iterations) const {
   // Progress through the whole programme (stages and release count equally): the ETA follows
   // the load reached, not the step count, which cut-backs change.
-  const double parts = static_cast<double>(scene_.stages.size() + (scene_.release ? 1 : 0));
+  const double parts = static_cast<double>(scene_.loading.stages.size() + (scene_.loading.release ? 1 : 0));
   const double done = std::min(1.0, (stage - 1 + fraction) / parts);
   const double elapsed = now() - start_time_;
   const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
@@ -40,11 +40,11 @@ void ContactProblem::report_progress(unsigned stage, double fraction, unsigned i
 // set held, which ends a contact point's flipping between open and closed. A held-closed point
 // may pull with up to the penalty times the flip tolerance, so run.json counts such steps.
 StepReport ContactProblem::solve_step_or_last_resort(const LoadState& target, bool last_cutback) {
-  const StepReport rep = solve_step(target, scene_.hold_contact_set_after);
-  if (rep.converged || !last_cutback || scene_.last_resort_hold_after == 0) return rep;
+  const StepReport rep = solve_step(target, scene_.newton.hold_contact_set_after);
+  if (rep.converged || !last_cutback || scene_.newton.last_resort_hold_after == 0) return rep;
   std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(), rep.failure.c_str());
   solution_ = committed_solution_;
-  const StepReport again = solve_step(target, scene_.last_resort_hold_after);
+  const StepReport again = solve_step(target, scene_.newton.last_resort_hold_after);
   if (again.converged) ++last_resort_steps_;
   return again;
 }
@@ -67,12 +67,12 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     const double step = std::min(h, 1.0 - done);
     predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
-    const StepReport rep = solve_step_or_last_resort(target, level == scene_.max_cutbacks);
+    const StepReport rep = solve_step_or_last_resort(target, level == scene_.newton.max_cutbacks);
     if (!rep.converged) {
       solution_ = committed_solution_;
-      if (++level > scene_.max_cutbacks) {
+      if (++level > scene_.newton.max_cutbacks) {
         last_failure_ = "stage " + std::to_string(stage) + " at " + std::to_string(100.0 * done) +
-                        " %: step failed after " + std::to_string(scene_.max_cutbacks) + " cut-backs: " + rep.failure;
+                        " %: step failed after " + std::to_string(scene_.newton.max_cutbacks) + " cut-backs: " + rep.failure;
         return false;
       }
       std::fprintf(stderr, "\n[%s] cut-back %u: %s\n", scene_.name.c_str(), level, rep.failure.c_str());
@@ -89,7 +89,7 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
     if (rep.stalled) ++stalled_steps_;
     worst_accepted_residual_ = std::max(worst_accepted_residual_, rep.residual / rep.reference);
     summarise_step(stage, stage - 1 + done, target, rep.iterations);
-    if (scene_.output_every > 0 && step_count_ % scene_.output_every == 0) {
+    if (scene_.output.every > 0 && step_count_ % scene_.output.every == 0) {
       write_vtu("step_" + std::to_string(step_count_));
       write_contact_points("step_" + std::to_string(step_count_));
     }
@@ -180,12 +180,12 @@ void ContactProblem::freeze_for_release() {
 // yielding foundation that holds it throughout. Replacing the contact forces by loads (dead or turning with the faces)
 // was tried and fails: the strip carries axial forces of about 1e5 N/m from friction, far above
 // its Euler load as a free 50 mm cantilever (about 500 N/m), and without the contacts' stiffness
-// that equilibrium is unstable, so Newton cannot converge (docs/fe-demo.md). The strip leaves
+// that equilibrium is unstable, so Newton cannot converge (docs/fe-demo-tuning-log.md). The strip leaves
 // the tools once the foundation, f times the penalty, is much softer than its bending stiffness
 // (EI/L^4, about 3e5 Pa/m), which 8 decades below 5e12 Pa/m reach.
 double ContactProblem::penalty_scale(const LoadState& load) const {
   if (!load.releasing) return 1.0;
-  const double D = scene_.release_decades;
+  const double D = scene_.loading.release_decades;
   return (std::pow(10.0, D * load.release_fraction) - 1.0) / (std::pow(10.0, D) - 1.0);
 }
 
@@ -195,18 +195,18 @@ bool ContactProblem::release_strip() {
   from.releasing = to.releasing = true;
   from.release_fraction = 1.0;
   to.release_fraction = 0.0;
-  return advance(from, to, scene_.release_steps, static_cast<unsigned>(scene_.stages.size()) + 1);
+  return advance(from, to, scene_.loading.release_steps, static_cast<unsigned>(scene_.loading.stages.size()) + 1);
 }
 
 int ContactProblem::run() {
   start_time_ = now();
   std::filesystem::create_directories(scene_.output_directory + "/vtu");
-  for (const auto& s : scene_.stages) total_steps_ += s.steps;
-  if (scene_.release) total_steps_ += scene_.release_steps;
+  for (const auto& s : scene_.loading.stages) total_steps_ += s.steps;
+  if (scene_.loading.release) total_steps_ += scene_.loading.release_steps;
   committed_load_ = LoadState{};
   write_vtu("initial");
   unsigned index = 0;
-  for (const auto& stage : scene_.stages) {
+  for (const auto& stage : scene_.loading.stages) {
     ++index;
     LoadState to = committed_load_;
     to.tool_displacement = Eigen::Vector2d(stage.tool_displacement[0], stage.tool_displacement[1]);
@@ -216,7 +216,7 @@ int ContactProblem::run() {
     write_contact_points("stage_" + std::to_string(index));
   }
   measure_loaded_state();
-  if (scene_.release) {
+  if (scene_.loading.release) {
     if (!release_strip()) return stop_with_failure(now() - start_time_);
     springback_midline_ = strip_midline();
     // Over the nodes the loaded arc was formed on: the sprung-back strip's curvature varies

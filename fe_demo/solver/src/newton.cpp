@@ -63,7 +63,7 @@ bool ContactProblem::within_tolerance(StepReport& rep) const {
                    residual_(worst));
     }
   }
-  return rep.residual <= scene_.residual_tolerance * rep.reference;
+  return rep.residual <= scene_.newton.residual_tolerance * rep.reference;
 }
 
 void ContactProblem::hold_contact_set(bool hold) {
@@ -77,7 +77,7 @@ unsigned ContactProblem::flip_violating_points() {
   unsigned flipped = 0;
   for (auto* points : {&rigid_points_, &slave_points_})
     for (auto& p : *points) {
-      const double tolerance = scene_.contact_set_tolerance * p.element_size;
+      const double tolerance = scene_.newton.contact_set_tolerance * p.element_size;
       const bool flip = p.held_closed ? p.gap > tolerance : p.has_partner && p.gap < -tolerance;
       if (!flip) continue;
       p.held_closed = !p.held_closed;
@@ -110,7 +110,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       apply_prescribed(solution_, load);
       assemble(solution_, load, true);
     }
-    for (rep.iterations = 0; rep.iterations <= scene_.max_newton_iterations; ++rep.iterations) {
+    for (rep.iterations = 0; rep.iterations <= scene_.newton.max_iterations; ++rep.iterations) {
       if (!std::isfinite(residual_norm())) {
         rep.failure = "the residual is not finite";
         return rep;
@@ -124,15 +124,15 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         }
         assemble(solution_, load, true);
         restart_residual_history(rep, residual_norm());  // the line search compares with the flipped set's
-      } else if (stalled_within_tolerance(rep, scene_)) {  // run.json counts these steps
+      } else if (stalled_within_tolerance(rep, scene_.newton)) {  // run.json counts these steps
         rep.converged = rep.stalled = true;
         return rep;
-      } else if (without_progress(rep, scene_)) {
+      } else if (without_progress(rep, scene_.newton)) {
         rep.failure = "no progress in " + std::to_string(rep.iterations) + " Newton iterations (residual " +
                       std::to_string(rep.residual) + ", " + std::to_string(rep.residual / rep.reference) +
                       " of the force norm)";
         return rep;
-      } else if (cycling(rep, scene_)) {
+      } else if (cycling(rep, scene_.newton)) {
         rep.failure = "no new lowest residual in " + std::to_string(rep.iterations - rep.best_iteration) +
                       " Newton iterations (residual " + std::to_string(rep.residual) + ", lowest " +
                       std::to_string(rep.best_residual) + ")";
@@ -140,7 +140,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       } else if (!contact_set_held_ && hold_after > 0 && rep.iterations >= hold_after) {
         hold_contact_set(true);
       }
-      if (rep.iterations == scene_.max_newton_iterations) break;
+      if (rep.iterations == scene_.newton.max_iterations) break;
       const auto t_solve = std::chrono::steady_clock::now();
       direct_solver_.factorize(matrix_);
       du = residual_;
@@ -149,7 +149,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         std::fprintf(stderr, "  (solve %.3f s, %u analyses)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(), direct_solver_.symbolic_analyses());
       du *= -1.0;
       constraints_.distribute(du);
-      damping = reversal_damping(du, previous_du, damping, scene_.reversal_damping);
+      damping = reversal_damping(du, previous_du, damping, scene_.newton.reversal_damping);
       previous_du = du;
       // Full step first, with the tangent (usually accepted, then reused); halve on failure.
       const double r0 = rep.residual;
@@ -161,7 +161,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         try {
           assemble(trial, load, have_matrix);
         } catch (const std::exception&) {
-          if (!scene_.line_search || ls >= 5) throw;
+          if (!scene_.newton.line_search || ls >= 5) throw;
           alpha *= 0.5;
           have_matrix = false;
           continue;
@@ -169,7 +169,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
         // Contact edges that open or close make the residual jump while Newton is still on
         // track, so a full step may raise it moderately; only a blow-up is backtracked.
         const double r = residual_norm();
-        if (!scene_.line_search || r < (alpha == damping ? 3.0 : 1.0) * r0 || ls >= 5) break;
+        if (!scene_.newton.line_search || r < (alpha == damping ? 3.0 : 1.0) * r0 || ls >= 5) break;
         alpha *= 0.5;
         have_matrix = false;
       }
@@ -182,7 +182,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       solution_ = trial;
       if (!have_matrix) assemble(solution_, load, true);
     }
-    rep.failure = "no convergence in " + std::to_string(scene_.max_newton_iterations) + " Newton iterations (residual " +
+    rep.failure = "no convergence in " + std::to_string(scene_.newton.max_iterations) + " Newton iterations (residual " +
                   std::to_string(rep.residual) + ")";
   } catch (const std::exception& e) {
     rep.failure = e.what();

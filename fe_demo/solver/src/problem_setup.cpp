@@ -17,9 +17,9 @@ namespace {
 
 materials::J2Parameters strip_parameters(const Scene& s) {
   // An elastic strip (plasticity off) keeps the same code with a yield stress nothing reaches.
-  const double yield = s.strip_plasticity ? s.strip_yield_stress : 1e20;
-  return {s.strip_youngs_modulus, s.strip_poisson_ratio,
-          {yield, s.strip_plasticity ? s.strip_hardening_saturation : 0.0, s.strip_hardening_rate}};
+  const double yield = s.strip.plasticity ? s.strip.yield_stress : 1e20;
+  return {s.strip.youngs_modulus, s.strip.poisson_ratio,
+          {yield, s.strip.plasticity ? s.strip.hardening_saturation : 0.0, s.strip.hardening_rate}};
 }
 
 int policy_of(const std::string& name) {
@@ -29,13 +29,13 @@ int policy_of(const std::string& name) {
   return FRICTION_LAW_POLICY_DEFAULT;
 }
 
-PairFriction load_friction(const FrictionScene& f) {
+PairFriction load_friction(const FrictionParameters& f) {
   PairFriction pf;
   if (!f.law_file.empty()) pf.law = contact::load_law(f.law_file, f.limiting_displacement);
   pf.settings.law = pf.law.get();
   friction_law_contact_init(&pf.settings.contact, f.roughness, f.rubber_modulus);
   pf.settings.contact.policy = policy_of(f.out_of_range);
-  pf.settings.contact.delta_min = f.regularisation_slip;
+  pf.settings.contact.delta_min = f.delta_min;
   return pf;
 }
 
@@ -45,12 +45,12 @@ bool contains(const std::vector<unsigned>& ids, unsigned id) { return std::find(
 
 ContactProblem::ContactProblem(const Scene& scene)
     : scene_(scene),
-      fe_(dealii::FE_Q<2>(scene.degree), 2),
+      fe_(dealii::FE_Q<2>(scene.discretisation.degree), 2),
       dof_handler_(tria_),
-      cell_quadrature_(scene.degree + 1),
-      face_quadrature_(scene.contact_quadrature_points),
+      cell_quadrature_(scene.discretisation.degree + 1),
+      face_quadrature_(scene.discretisation.contact_quadrature_points),
       strip_(strip_parameters(scene)),
-      pad_(materials::NeoHookeanParameters::from_poisson(scene.pad_shear_modulus, scene.pad_poisson_ratio)) {
+      pad_(materials::NeoHookeanParameters::from_poisson(scene.pad.shear_modulus, scene.pad.poisson_ratio)) {
   materials::validate(strip_);
   setup_system();
   setup_constraints();
@@ -62,7 +62,7 @@ ContactProblem::ContactProblem(const Scene& scene)
 ContactProblem::~ContactProblem() { dof_handler_.clear(); }
 
 void ContactProblem::setup_system() {
-  read_mesh(scene_.mesh_file, scene_.refinements, tria_);
+  read_mesh(scene_.mesh_file, scene_.discretisation.refinements, tria_);
   dof_handler_.distribute_dofs(fe_);
   support_points_.resize(dof_handler_.n_dofs());
   dealii::DoFTools::map_dofs_to_support_points(dealii::MappingQ1<2>(), dof_handler_, support_points_);
@@ -82,7 +82,7 @@ void ContactProblem::setup_system() {
         strip_top_y_ = std::max(strip_top_y_, cell->vertex(v)[1]);
       }
     }
-  if (scene_.release && !has_strip) throw SceneError("Loading/release: true, but the mesh has no strip (material id 1)");
+  if (scene_.loading.release && !has_strip) throw SceneError("Loading/release: true, but the mesh has no strip (material id 1)");
   const auto n = dof_handler_.n_dofs();
   for (auto* v : {&solution_, &committed_solution_, &residual_, &internal_force_, &contact_force_, &last_increment_}) v->reinit(n);
 }
@@ -101,10 +101,10 @@ void ContactProblem::setup_constraints() {
       for (const auto& [dof, v] : values) fixed_dofs_[dof] = std::max(fixed_dofs_[dof], kind);
     }
   };
-  collect(scene_.fix_x, ux, 0);
-  collect(scene_.fix_y, uy, 0);
-  collect(scene_.drive_x, ux, 1);
-  collect(scene_.drive_y, uy, 2);
+  collect(scene_.boundary.fix_x, ux, 0);
+  collect(scene_.boundary.fix_y, uy, 0);
+  collect(scene_.boundary.drive_x, ux, 1);
+  collect(scene_.boundary.drive_y, uy, 2);
   constraints_.clear();
   for (const auto& [dof, kind] : fixed_dofs_) constraints_.add_line(dof);
   constraints_.close();
@@ -143,8 +143,8 @@ void ContactProblem::setup_contact_faces() {
   const auto& rc = scene_.rigid_contact;
   const auto& dc = scene_.deformable_contact;
   const bool any_contact = !rc.frictional_boundaries.empty() || !rc.frictionless_boundaries.empty() || dc.slave_boundary >= 0;
-  if (any_contact && scene_.degree != 2)
-    throw SceneError("Discretisation/degree: " + std::to_string(scene_.degree) + "; contact needs quadratic faces (degree 2)");
+  if (any_contact && scene_.discretisation.degree != 2)
+    throw SceneError("Discretisation/degree: " + std::to_string(scene_.discretisation.degree) + "; contact needs quadratic faces (degree 2)");
   std::vector<unsigned> rigid_ids = rc.frictional_boundaries;
   rigid_ids.insert(rigid_ids.end(), rc.frictionless_boundaries.begin(), rc.frictionless_boundaries.end());
   rigid_faces_ = faces_on(rigid_ids);

@@ -56,7 +56,7 @@ void ContactProblem::write_vtu(const std::string& label) {
   }
   out.add_data_vector(material, "material_id");
   out.add_data_vector(plastic, "plastic_strain");
-  out.build_patches(scene_.degree);
+  out.build_patches(scene_.discretisation.degree);
   const std::string file = "vtu/" + label + ".vtu";
   write_atomically(scene_.output_directory + "/" + file, [&](std::ostream& o) { out.write_vtu(o); });
   vtu_records_.emplace_back(static_cast<double>(vtu_records_.size()), file);

@@ -4,7 +4,7 @@
 // while the pattern stays the same, which it does for most of a run (the pattern grows only when
 // a new slave-master pairing of faces appears). deal.II's SparseDirectUMFPACK redoes both on
 // every call. UMFPACK's default control (AMD ordering): METIS nested dissection was measured no
-// faster on the strip-bending mesh (docs/fe-demo.md).
+// faster on the strip-bending mesh (docs/fe-demo-tuning-log.md).
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 

@@ -2,8 +2,10 @@
 // What one Newton solve of a load step reports, the rules besides the residual tolerance that end
 // it early (accepting a step that has stalled just above the tolerance; giving up on a step that
 // makes no progress or cycles, so the cut-back comes after a few iterations instead of all), and
-// the damping of a correction that reverses the last one.
-#include "fe_demo/solver/scene.hpp"
+// the damping of a correction that reverses the last one. Each rule reads its keys from
+// NewtonParameters (subsection "Solver"); a new rule adds its key there and its test to
+// tests/fe_demo/solver_newton_criteria_test.cpp.
+#include "fe_demo/solver/newton_parameters.hpp"
 
 #include <limits>
 #include <string>
@@ -38,24 +40,24 @@ inline void restart_residual_history(StepReport& rep, double residual) {
 
 // A point at the edge of the contact zone switching with a tiny force can keep Newton a little
 // above the residual tolerance; after `stall iterations` the looser stall tolerance accepts it.
-inline bool stalled_within_tolerance(const StepReport& rep, const Scene& scene) {
-  return scene.stall_tolerance > 0.0 && rep.iterations >= scene.stall_iterations &&
-         rep.residual <= scene.stall_tolerance * rep.reference;
+inline bool stalled_within_tolerance(const StepReport& rep, const NewtonParameters& newton) {
+  return newton.stall_tolerance > 0.0 && rep.iterations >= newton.stall_iterations &&
+         rep.residual <= newton.stall_tolerance * rep.reference;
 }
 
 // A residual still above half the force norm after `give up after` iterations means Newton is
 // wandering (in the strip-bending runs such attempts never recovered, while every accepted step
 // was below 0.3 of the norm by its eighth iteration): cut the step now.
-inline bool without_progress(const StepReport& rep, const Scene& scene) {
-  return scene.give_up_after > 0 && rep.iterations >= scene.give_up_after && rep.residual > 0.5 * rep.reference;
+inline bool without_progress(const StepReport& rep, const NewtonParameters& newton) {
+  return newton.give_up_after > 0 && rep.iterations >= newton.give_up_after && rep.residual > 0.5 * rep.reference;
 }
 
 // Newton cycling between contact states: no residual below the best so far for `give up when no
 // new best for` iterations (in the strip-bending runs such attempts cycled to the iteration limit).
 // An attempt that has been within the stall tolerance is left to that rule: it may be accepted.
-inline bool cycling(const StepReport& rep, const Scene& scene) {
-  return scene.give_up_without_new_best > 0 && rep.iterations >= rep.best_iteration + scene.give_up_without_new_best &&
-         rep.best_residual > scene.stall_tolerance * rep.reference;
+inline bool cycling(const StepReport& rep, const NewtonParameters& newton) {
+  return newton.give_up_without_new_best > 0 && rep.iterations >= rep.best_iteration + newton.give_up_without_new_best &&
+         rep.best_residual > newton.stall_tolerance * rep.reference;
 }
 
 // A Newton correction that nearly reverses the previous one (cosine below -1/2) is Newton

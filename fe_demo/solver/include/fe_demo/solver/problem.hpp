@@ -6,6 +6,7 @@
 //
 // The implementation is split by concept: problem_setup.cpp (dofs, constraints, sparsity, contact
 // points), bulk_assembly.cpp, contact_assembly.cpp, newton.cpp, load_programme.cpp, results.cpp.
+// The parameters of each concept are the Scene's per-subsection structs (scene.hpp).
 #include "fe_demo/contact/friction.hpp"
 #include "fe_demo/contact/law_loader.hpp"
 #include "fe_demo/contact/rigid_contact.hpp"
