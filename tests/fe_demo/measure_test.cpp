@@ -3,6 +3,7 @@
 #include "fe_demo/measure/bend_measurement.hpp"
 #include "fe_demo/measure/bending_reference.hpp"
 #include "fe_demo/measure/circle_fit.hpp"
+#include "fe_demo/measure/springback.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -329,6 +330,35 @@ TEST(FeMeasureArcSelection, GivenArcIsFittedOverExactlyItsNodes) {
   EXPECT_GT(fm::fit_bend_arc(mid, 0, 140).circle.radius, r * (1 + 1e-4));
   EXPECT_THROW(fm::fit_bend_arc(mid, 10, 11), fm::FitError);
   EXPECT_THROW(fm::fit_bend_arc(mid, 0, static_cast<std::size_t>(mid.cols())), fm::FitError);
+}
+
+// The springback measurement: the loaded strip's arc is selected, and the released strip is
+// fitted over the same nodes. Here the released strip keeps a constant curvature over the nodes of
+// the loaded arc (the same arc length at a larger radius), then opens in a transition, so the
+// radius over the loaded arc is exact while an arc selected afresh also takes part of the transition.
+TEST(FeMeasureSpringback, TheReleasedStripIsFittedOverTheNodesOfTheLoadedArc) {
+  auto as_midline = [](const Points& pts) {
+    fm::Midline m;
+    for (Eigen::Index i = 0; i < pts.cols(); ++i) m.push_back(pts.col(i));
+    return m;
+  };
+  const double r_loaded = 19.35e-3, wrap = 80 * deg, h = r_loaded * wrap / 100;  // node 100 ends the arc
+  const double r_released = 25.6e-3;
+  fm::Springback sb;
+  EXPECT_EQ(sb.radius(), 0.0);  // nothing measured yet
+  sb.measure_loaded(as_midline(strip_midline(r_loaded, wrap, 0.0, 20e-3, h)));
+  ASSERT_TRUE(sb.loaded_arc().found);
+  EXPECT_NEAR(sb.loaded_arc().radius, r_loaded, 1e-8 * r_loaded);
+  EXPECT_EQ(sb.loaded_arc().first, 0u);
+  EXPECT_NEAR(static_cast<double>(sb.loaded_arc().last), 100.0, 1.0);
+  sb.measure_released(as_midline(strip_midline(r_released, wrap * r_loaded / r_released, 8e-3, 12e-3, h)));
+  EXPECT_NEAR(sb.radius(), r_released, 1e-6 * r_released);
+  EXPECT_EQ(sb.released_midline().size(), sb.loaded_midline().size());
+  EXPECT_GT(sb.reselected_radius(), 0.0);
+  // A straight strip has no formed arc, and the radius over a missing arc is not a number.
+  const fm::FormedArc none = fm::formed_arc(as_midline(strip_midline(r_loaded, 0.0, 0.0, 30e-3, h)));
+  EXPECT_FALSE(none.found);
+  EXPECT_TRUE(std::isnan(fm::radius_over(none, sb.released_midline())));
 }
 
 // The rule does not depend on which way the strip bends or in which order its nodes come.

@@ -128,8 +128,7 @@ void ContactProblem::summarise_step(unsigned stage, double time, const LoadState
 // rigid pair's when the scene has no deformable pair).
 void ContactProblem::measure_loaded_state() {
   loaded_summary_ = history_.back();
-  loaded_midline_ = strip_midline();
-  loaded_arc_ = formed_arc(loaded_midline_);
+  springback_.measure_loaded(strip_midline());
   const auto& points = slave_points_.empty() ? rigid_points_ : slave_points_;
   double area = 0.0, force = 0.0, mu_sum = 0.0;
   unsigned mu_count = 0;
@@ -218,12 +217,9 @@ int ContactProblem::run() {
   measure_loaded_state();
   if (scene_.loading.release) {
     if (!release_strip()) return stop_with_failure(now() - start_time_);
-    springback_midline_ = strip_midline();
     // Over the nodes the loaded arc was formed on: the sprung-back strip's curvature varies
-    // along them (by about 12 % in the default scene), and an arc selected afresh slides along
-    // it with tiny changes of the shape (docs/fe-demo-measure.md, "After springback").
-    springback_radius_ = radius_over(loaded_arc_, springback_midline_);
-    springback_reselected_ = formed_arc(springback_midline_).radius;
+    // along them (by about 12 % in the default scene; fe_demo/measure/springback.hpp).
+    springback_.measure_released(strip_midline());
     write_vtu("springback");
   }
   std::fprintf(stderr, "\n");

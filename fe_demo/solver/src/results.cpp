@@ -1,7 +1,6 @@
 // What a run leaves behind in its output directory: VTU/PVD fields for ParaView, the step
 // history, contact-point tables, the strip mid-line profiles and run.json. Every file is written
 // to a temporary name and renamed, so an interrupted run never leaves a half-written file.
-#include "fe_demo/measure/bend_measurement.hpp"
 #include "fe_demo/solver/mesh.hpp"
 #include "fe_demo/solver/problem.hpp"
 
@@ -114,38 +113,11 @@ std::vector<Eigen::Vector2d> ContactProblem::strip_midline() const {
   return line;
 }
 
-namespace {
-measure::Points as_points(const std::vector<Eigen::Vector2d>& midline) {
-  measure::Points pts(2, static_cast<Eigen::Index>(midline.size()));
-  for (std::size_t i = 0; i < midline.size(); ++i) pts.col(static_cast<Eigen::Index>(i)) = midline[i];
-  return pts;
-}
-}  // namespace
-
-// The mid-line's own constant-curvature arc and its radius (docs/fe-demo-measure.md).
-FormedArc ContactProblem::formed_arc(const std::vector<Eigen::Vector2d>& midline) const {
-  if (midline.size() < 5) return {};
-  try {
-    const measure::BendMeasurement m = measure::measure_bend_radius(as_points(midline));
-    return {true, m.arc.first, m.arc.last, m.fit.circle.radius, m.fit.arc_angle};
-  } catch (const std::exception&) {
-    return {};  // no curved arc: reported as null
-  }
-}
-
-// The radius of `midline` fitted over the nodes of `arc` (found on another state of the strip).
-double ContactProblem::radius_over(const FormedArc& arc, const std::vector<Eigen::Vector2d>& midline) const {
-  if (!arc.found || arc.last >= midline.size()) return std::nan("");
-  try {
-    return measure::fit_bend_arc(as_points(midline), arc.first, arc.last).circle.radius;
-  } catch (const std::exception&) {
-    return std::nan("");
-  }
-}
-
 void ContactProblem::write_run_summary(bool completed, double wall_time, const std::string& message) const {
-  if (!loaded_midline_.empty()) write_profile(scene_.output_directory + "/profile_loaded.csv", loaded_midline_);
-  if (!springback_midline_.empty()) write_profile(scene_.output_directory + "/profile_springback.csv", springback_midline_);
+  const auto& loaded = springback_.loaded_midline();
+  const auto& released = springback_.released_midline();
+  if (!loaded.empty()) write_profile(scene_.output_directory + "/profile_loaded.csv", loaded);
+  if (!released.empty()) write_profile(scene_.output_directory + "/profile_springback.csv", released);
   // Points outside the box of the law under comparison: the strip-pad pair's when there is one.
   unsigned out_of_range = 0;
   const std::size_t first = slave_points_.empty() ? 0 : rigid_points_.size();
@@ -159,13 +131,13 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   j["name"] = scene_.name;
   j["completed"] = completed;
   j["message"] = message;
-  j["R_f_loaded"] = number_or_null(loaded_arc_.radius);
-  j["R_f_springback"] = number_or_null(springback_radius_);
+  const measure::FormedArc& arc = springback_.loaded_arc();
+  j["R_f_loaded"] = number_or_null(arc.radius);
+  j["R_f_springback"] = number_or_null(springback_.radius());
   // After springback the curvature along the formed arc is no longer constant; the radius over
   // an arc selected afresh on it is kept for comparison (docs/fe-demo-measure.md).
-  j["R_f_springback_reselected_arc"] = number_or_null(springback_reselected_);
-  if (loaded_arc_.found)
-    j["R_f_arc"] = {{"first_node", loaded_arc_.first}, {"last_node", loaded_arc_.last}, {"angle", loaded_arc_.angle}};
+  j["R_f_springback_reselected_arc"] = number_or_null(springback_.reselected_radius());
+  if (arc.found) j["R_f_arc"] = {{"first_node", arc.first}, {"last_node", arc.last}, {"angle", arc.angle}};
   j["p_max"] = loaded_summary_.p_max;
   j["p_mean"] = loaded_p_mean_;
   j["mu_mean"] = loaded_mu_mean_;

@@ -12,6 +12,7 @@
 #include "fe_demo/contact/rigid_contact.hpp"
 #include "fe_demo/materials/j2_plasticity.hpp"
 #include "fe_demo/materials/neo_hookean.hpp"
+#include "fe_demo/measure/springback.hpp"
 #include "fe_demo/solver/direct_solver.hpp"
 #include "fe_demo/solver/newton_criteria.hpp"
 #include "fe_demo/solver/scene.hpp"
@@ -94,14 +95,6 @@ struct StepSummary {
   unsigned active_points = 0, sliding_points = 0;
 };
 
-// The arc of the strip mid-line a formed radius is fitted over (mid-line node indices, inclusive).
-struct FormedArc {
-  bool found = false;  // false: no curved arc (e.g. before any bending)
-  std::size_t first = 0, last = 0;
-  double radius = 0.0;  // [m]
-  double angle = 0.0;   // the arc's angle [rad]
-};
-
 class ContactProblem {
  public:
   explicit ContactProblem(const Scene& scene);
@@ -172,8 +165,6 @@ class ContactProblem {
   void write_contact_points(const std::string& label) const;
   void write_run_summary(bool completed, double wall_time, const std::string& message) const;
   std::vector<Eigen::Vector2d> strip_midline() const;
-  FormedArc formed_arc(const std::vector<Eigen::Vector2d>& midline) const;
-  double radius_over(const FormedArc& arc, const std::vector<Eigen::Vector2d>& midline) const;
 
   Scene scene_;
   dealii::Triangulation<2> tria_;
@@ -215,10 +206,7 @@ class ContactProblem {
   unsigned out_of_range_points_ = 0;
   std::vector<char> point_was_out_of_range_;
   std::vector<std::pair<double, std::string>> vtu_records_;  // time, file for the PVD
-  FormedArc loaded_arc_;                  // R_f loaded and the nodes it was fitted over
-  double springback_radius_ = 0.0;        // R_f after springback, over the loaded arc's nodes
-  double springback_reselected_ = 0.0;    // ... over an arc selected on the sprung-back strip
-  std::vector<Eigen::Vector2d> loaded_midline_, springback_midline_;
+  measure::Springback springback_;  // R_f loaded and after springback, with the mid-lines
   StepSummary loaded_summary_;
   double loaded_p_mean_ = 0.0, loaded_mu_mean_ = 0.0;
   std::string last_failure_;
