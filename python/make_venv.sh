@@ -7,6 +7,7 @@
 set -euo pipefail
 python=$1 source=$2 venv=$3
 rm -rf "$venv" "$venv.src"
+mkdir -p "$(dirname "$venv")"
 cp -r "$source" "$venv.src"
 "$python" -m venv --system-site-packages "$venv"
 STATIC_FRICTION_PYTHON_DIR=$(realpath "$source") \

@@ -52,11 +52,11 @@ protected:
 
 bool only_whole_rows(const std::string& text) {
   std::istringstream in(text);
-  std::size_t line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    if (line_no > 1 && std::count(line.begin(), line.end(), ',') != 13) return false;
-  }
+  std::string header;
+  std::getline(in, header);
+  const auto columns = std::count(header.begin(), header.end(), ',');  // a whole row has the header's columns
+  for (std::string line; std::getline(in, line);)
+    if (std::count(line.begin(), line.end(), ',') != columns) return false;
   return text.empty() || text.back() == '\n';
 }
 
