@@ -136,8 +136,12 @@ def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
     log(f"scene law: sweep over p = {p_min:.3g}..{p_max:.3g} Pa")
     subprocess.check_call([args.friction_law, "sweep", "--config", cfg, "--results", results, "--quiet"],
                           stdout=subprocess.DEVNULL)
+    # --include-invalid: at the scene's pressures (p_n of the order of E) most rows lie past the
+    # statistical model's validity (small, separate summit contacts); the fit counts them in its
+    # valid_rows, and the law stays the one the comparison has always used (docs/fe-demo.md,
+    # known limits) until a model valid there replaces it.
     subprocess.check_call([args.friction_law, "fit", "--results", results, "--output", law, "--name", "scene_law",
-                           "--source", cfg], stdout=subprocess.DEVNULL)
+                           "--source", cfg, "--include-invalid"], stdout=subprocess.DEVNULL)
     return law
 
 
