@@ -100,6 +100,8 @@ def _declare(lib):
                                                        ctypes.c_size_t, c_double_p, ctypes.c_size_t, ctypes.c_int,
                                                        ctypes.c_void_p, p(Counters)]),
         "friction_law_contact_init": (None, [p(Contact), ctypes.c_double, ctypes.c_double]),
+        "friction_law_stick_slip": (ctypes.c_int, [ctypes.c_void_p, ctypes.c_int, p(Contact), ctypes.c_void_p,
+                                                   ctypes.c_void_p, ctypes.c_void_p, p(Counters)]),
         "friction_law_stick_slip_array": (ctypes.c_int, [ctypes.c_void_p, ctypes.c_int, p(Contact), ctypes.c_size_t,
                                                          ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
                                                          p(ctypes.c_int), p(Counters)]),

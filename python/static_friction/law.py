@@ -93,27 +93,50 @@ class Law:
     def evaluate(self, p_n, R_a, E, policy="default", check=True):
         """mu_s, tau_s, delta_l and their p_n-derivatives at every p_n; R_a and E are one value or
         one per point. Returns a NumPy structured array with the fields of friction_law_evaluation
-        (mu_s, tau_s, delta_l, dmu_dp, dtau_dp, ddelta_dp, in_range, status). With check=True a
-        point that failed (status < 0) raises FrictionLawError."""
+        (mu_s, tau_s, delta_l, dmu_dp, dtau_dp, ddelta_dp, in_range, status). One point goes through
+        friction_law_evaluate (the scalar path, bit for bit with `static-friction eval`); several go
+        through friction_law_evaluate_array, whose SIMD batch (one R_a and E for all) is within
+        1e-14 of the scalar path (friction_law.h). With check=True a point that failed (status < 0)
+        raises FrictionLawError."""
+        return self._evaluate(p_n, R_a, E, policy, check, one_by_one=False)
+
+    def _evaluate(self, p_n, R_a, E, policy, check, one_by_one):
         p, ra, e = _doubles("p_n", p_n), _doubles("R_a", R_a), _doubles("E", E)
         for name, values in (("R_a", ra), ("E", e)):
             if values.size not in (1, p.size):
                 raise ValueError(f"{name}: {values.size} values for {p.size} pressures (give 1 or {p.size})")
         out = np.zeros(p.size, dtype=_capi.EVALUATION_DTYPE)
-        status = _capi.lib.friction_law_evaluate_array(self._handle, p.size, _pointer(p), _pointer(ra), ra.size,
-                                                       _pointer(e), e.size, _policy_code(policy),
-                                                       out.ctypes.data, ctypes.byref(self.counters))
+        if one_by_one or p.size == 1:
+            function = "friction_law_evaluate"
+            status = self._evaluate_each(p, ra, e, _policy_code(policy), out)
+        else:
+            function = "friction_law_evaluate_array"
+            status = _capi.lib.friction_law_evaluate_array(self._handle, p.size, _pointer(p), _pointer(ra), ra.size,
+                                                           _pointer(e), e.size, _policy_code(policy),
+                                                           out.ctypes.data, ctypes.byref(self.counters))
         if status == -4:
-            raise FrictionLawError(status, "friction_law_evaluate_array: invalid argument")
+            raise FrictionLawError(status, f"{function}: invalid argument")
         if check:
-            check_points("friction_law_evaluate_array", out["status"],
+            check_points(function, out["status"],
                          lambda i: f"p_n = {p[i]!r} Pa, R_a = {ra[min(i, ra.size - 1)]!r} m, "
                                    f"E = {e[min(i, e.size - 1)]!r} Pa")
         return out
 
+    def _evaluate_each(self, p, ra, e, policy_code, out):
+        """friction_law_evaluate at each point into out[i]; -4 (invalid argument) or 0."""
+        target = ctypes.POINTER(_capi.Evaluation)
+        for i in range(p.size):
+            status = _capi.lib.friction_law_evaluate(
+                self._handle, p[i], ra[min(i, ra.size - 1)], e[min(i, e.size - 1)], policy_code,
+                ctypes.cast(out.ctypes.data + i * out.itemsize, target), ctypes.byref(self.counters))
+            if status == -4:
+                return status
+        return 0
+
     def stick_slip(self, pressure, slip_increment, start=None, *, R_a, E, policy="default",
                    dynamic_ratio=1.0, delta_min=1e-9, open=None, check=True):
-        """One stick/slip increment at n points (friction_law_stick_slip_array, NFDIR = 2 if
+        """One stick/slip increment at n points (friction_law_stick_slip for one point,
+        friction_law_stick_slip_array for several; NFDIR = 2 if
         slip_increment has two columns, else 1). `start` is the accepted state of each point
         (initial_state(n) for a fresh contact, else the previous result's "state" field). Returns
         a structured array with the fields of friction_law_stick_slip_result."""
@@ -135,9 +158,15 @@ class Law:
         contact.policy, contact.dynamic_ratio, contact.delta_min = _policy_code(policy), dynamic_ratio, delta_min
         out = np.zeros(p.size, dtype=_capi.STICK_SLIP_RESULT_DTYPE)
         statuses = np.zeros(p.size, dtype=np.intc)
-        status = _capi.lib.friction_law_stick_slip_array(
-            self._handle, directions, ctypes.byref(contact), p.size, inputs.ctypes.data, start.ctypes.data,
-            out.ctypes.data, statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), ctypes.byref(self.counters))
+        if p.size == 1:  # the scalar call, bit for bit with the C API's friction_law_stick_slip
+            statuses[0] = _capi.lib.friction_law_stick_slip(self._handle, directions, ctypes.byref(contact),
+                                                            inputs.ctypes.data, start.ctypes.data, out.ctypes.data,
+                                                            ctypes.byref(self.counters))
+            status = statuses[0]
+        else:
+            status = _capi.lib.friction_law_stick_slip_array(
+                self._handle, directions, ctypes.byref(contact), p.size, inputs.ctypes.data, start.ctypes.data,
+                out.ctypes.data, statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), ctypes.byref(self.counters))
         if status == -4:
             raise FrictionLawError(status, "friction_law_stick_slip_array: invalid argument (contact settings "
                                            f"R_a = {R_a!r}, E = {E!r}, dynamic_ratio = {dynamic_ratio!r}, "
@@ -155,7 +184,7 @@ class Law:
         R_a = centre(box["R_a"]) if R_a is None else float(R_a)
         E = centre(box["E"]) if E is None else float(E)
         p = log_spaced(p_min, p_max, n)
-        values = self.evaluate(p, R_a, E, policy)
+        values = self._evaluate(p, R_a, E, policy, check=True, one_by_one=True)  # as the CLI: point by point
         return {"p_n": p, "R_a": np.full(p.size, R_a), "E": np.full(p.size, E), "mu_s": values["mu_s"],
                 "tau_s": values["tau_s"], "delta_l": values["delta_l"], "in_range": values["in_range"].astype(bool)}
 

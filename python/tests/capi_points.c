@@ -1,6 +1,7 @@
-/* Reference values for the Python tests, straight from the C API: evaluations at the given
- * pressures, or a sequence of 1D stick/slip increments from a fresh state, as hexadecimal floats
- * (exact), one point per line.
+/* Reference values for the Python tests, straight from the C API as the bindings call it: the
+ * evaluations at the given pressures in one friction_law_evaluate_array call (one R_a and E for
+ * all, so several points take the SIMD batch), or a sequence of 1D stick/slip increments from a
+ * fresh state through friction_law_stick_slip, as hexadecimal floats (exact), one point per line.
  *   capi_points eval LAW R_a E p...
  *   capi_points stick_slip LAW R_a E p du... */
 #include "friction_law/friction_law.h"
@@ -9,13 +10,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+enum { max_points = 64 };
+
 static int evaluate(const friction_law_law* law, double R_a, double E, int n, char** p) {
-  for (int i = 0; i < n; ++i) {
-    friction_law_evaluation e;
-    friction_law_evaluate(law, strtod(p[i], NULL), R_a, E, FRICTION_LAW_POLICY_DEFAULT, &e, NULL);
-    printf("%a %a %a %a %a %a %d %d\n", e.mu_s, e.tau_s, e.delta_l, e.dmu_dp, e.dtau_dp, e.ddelta_dp,
-           e.in_range, e.status);
-  }
+  if (n > max_points) return fprintf(stderr, "eval: at most %d pressures\n", max_points), 1;
+  double pressure[max_points];
+  friction_law_evaluation e[max_points];
+  for (int i = 0; i < n; ++i) pressure[i] = strtod(p[i], NULL);
+  friction_law_evaluate_array(law, (size_t)n, pressure, &R_a, 1, &E, 1, FRICTION_LAW_POLICY_DEFAULT, e, NULL);
+  for (int i = 0; i < n; ++i)
+    printf("%a %a %a %a %a %a %d %d\n", e[i].mu_s, e[i].tau_s, e[i].delta_l, e[i].dmu_dp, e[i].dtau_dp,
+           e[i].ddelta_dp, e[i].in_range, e[i].status);
   return 0;
 }
 
