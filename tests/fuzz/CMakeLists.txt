@@ -15,7 +15,7 @@ target_link_libraries(fuzz_plugin PRIVATE nlohmann_json::nlohmann_json)
 set(_model ${PROJECT_SOURCE_DIR}/friction_law/src/model)
 add_library(fuzz_model STATIC
   ${_model}/height_map.cpp ${_model}/height_map_io.cpp ${_model}/height_map_ascii.cpp ${_model}/height_map_gsf.cpp
-  ${_model}/height_map_xyz.cpp ${_model}/input_error.cpp ${_model}/viscoelastic.cpp ${_model}/interfacial_layer.cpp
+  ${_model}/height_map_xyz.cpp ${PROJECT_SOURCE_DIR}/friction_law/src/errors/input_error.cpp ${_model}/viscoelastic.cpp ${_model}/interfacial_layer.cpp
   ${PROJECT_SOURCE_DIR}/friction_law/src/fit/sweep_config.cpp)
 target_include_directories(fuzz_model PUBLIC ${PROJECT_SOURCE_DIR}/friction_law/include)
 target_link_libraries(fuzz_model PUBLIC fuzz_plugin Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
