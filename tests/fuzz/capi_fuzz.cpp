@@ -29,11 +29,15 @@ struct LawDeleter {
 };
 using LawHandle = std::unique_ptr<friction_law_law, LawDeleter>;
 
+// In name order, so that a finding selects the same law on every machine.
 std::vector<LawHandle> load_shipped_laws() {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(LAWS_DIR)) paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());
   std::vector<LawHandle> laws;
-  for (const auto& entry : std::filesystem::directory_iterator(LAWS_DIR)) {
+  for (const auto& path : paths) {
     friction_law_law* law = nullptr;
-    if (friction_law_load_file(entry.path().c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.emplace_back(law);
+    if (friction_law_load_file(path.c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.emplace_back(law);
   }
   fuzz::require(!laws.empty(), "the shipped laws load");
   return laws;
@@ -78,11 +82,17 @@ bool group_close(std::initializer_list<double> a, std::initializer_list<double> 
   return true;
 }
 
+// The batch's relative tolerance for a point of this law status (runtime/law.hpp).
+double batch_tolerance_for(int law_status) {
+  return law_status == FRICTION_LAW_EXTRAPOLATED ? friction_law::runtime::batch_extrapolation_tolerance
+                                                 : friction_law::runtime::batch_tolerance;
+}
+
 // The batch's evaluation against the scalar one (friction_law_evaluate_array's contract): equal
-// statuses and in_range; each value within batch_tolerance, d tau/dp relative to mu_s as well
-// (d tau/dp = mu_s + p_n d mu/dp cancels).
+// statuses and in_range; each value within batch_tolerance (extrapolated: batch_extrapolation_tolerance),
+// d tau/dp relative to mu_s as well (d tau/dp = mu_s + p_n d mu/dp cancels).
 bool batch_close(const friction_law_evaluation& a, const friction_law_evaluation& b) {
-  constexpr double tol = friction_law::runtime::batch_tolerance;
+  const double tol = batch_tolerance_for(b.status);
   if (a.status != b.status || a.in_range != b.in_range) return false;
   const double dtau_scale = std::max(std::abs(b.dtau_dp), std::abs(b.mu_s));
   return group_close({a.mu_s}, {b.mu_s}, tol) && group_close({a.tau_s}, {b.tau_s}, tol) &&
@@ -90,11 +100,28 @@ bool batch_close(const friction_law_evaluation& a, const friction_law_evaluation
          near(a.dtau_dp, b.dtau_dp, tol, dtau_scale) && group_close({a.ddelta_dp}, {b.ddelta_dp}, tol);
 }
 
+// The largest magnitude of a group.
+double magnitude(std::initializer_list<double> values) {
+  double m = 0.0;
+  for (double v : values) m = std::max(m, std::abs(v));
+  return m;
+}
+
 // The stick/slip array against the scalar calls (friction_law_stick_slip_array's contract): equal
-// branches, statuses and flags; each group of values within 1e-13 of its largest magnitude.
+// branches, statuses and flags; each group of values within 1e-13 of its largest magnitude (an
+// extrapolated law value: batch_extrapolation_tolerance). The
+// dissipation is tau . plastic slip, and the plastic slip a difference of slips (it cancels when the
+// return nearly keeps the point in stick), so its scale is the traction limit times the largest slip.
 bool update_close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
-  constexpr double tol = 1e-13;
+  const double tol = std::max(1e-13, batch_tolerance_for(b.law_status));
   if (a.branch != b.branch || a.law_status != b.law_status || a.state.sliding != b.state.sliding) return false;
+  // A subnormal traction limit (p_n near 1e-310 Pa) holds fewer significant bits than the tolerance
+  // asks for, and the stiffness derived from it inherits that: only the branches are compared there.
+  if (std::abs(b.traction_limit) < 1e-290) return true;
+  const double slip_scale = magnitude({b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0],
+                                       b.state.elastic_slip[1], b.state.accumulated_slip});
+  const double dissipation_scale = std::max(magnitude({b.dissipation_increment, b.state.dissipation}),
+                                            std::abs(b.traction_limit) * slip_scale);
   return group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit},
                      tol) &&
          group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}, tol) &&
@@ -105,9 +132,28 @@ bool update_close(const friction_law_stick_slip_result& a, const friction_law_st
                      tol) &&
          group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
                      {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}, tol) &&
-         group_close({a.dissipation_increment, a.state.dissipation}, {b.dissipation_increment, b.state.dissipation},
-                     tol) &&
+         near(a.dissipation_increment, b.dissipation_increment, tol, dissipation_scale) &&
+         near(a.state.dissipation, b.state.dissipation, tol, dissipation_scale) &&
          group_close({a.mu_s}, {b.mu_s}, tol);
+}
+
+// Both sides of a failed stick/slip comparison and the point's inputs, for the finding's log.
+void print_update_pair(int n, const friction_law_contact& c, const friction_law_stick_slip_input& in, const friction_law_slip_state& start,
+                       const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
+  std::fprintf(stderr, "R_a %.17g E %.17g policy %d dynamic_ratio %.17g delta_min %.17g\n", c.R_a,
+               c.E, c.policy, c.dynamic_ratio, c.delta_min);
+  std::fprintf(stderr, "n %d p %.17g dg (%.17g, %.17g) open %d start (%.17g, %.17g) acc %.17g sliding %d\n", n,
+               in.pressure, in.slip_increment[0], in.slip_increment[1], in.open, start.elastic_slip[0],
+               start.elastic_slip[1], start.accumulated_slip, start.sliding);
+  for (const auto* r : {&a, &b})
+    std::fprintf(stderr, "%s branch %d law_status %d sliding %d tau (%.17g, %.17g) limit %.17g mu %.17g "
+                         "dtau_dp (%.17g, %.17g) plastic (%.17g, %.17g) elastic (%.17g, %.17g) acc %.17g "
+                         "dtau_dgamma (%.17g, %.17g, %.17g, %.17g) dD %.17g D %.17g\n",
+                 r == &a ? "array " : "scalar", r->branch, r->law_status, r->state.sliding, r->traction[0],
+                 r->traction[1], r->traction_limit, r->mu_s, r->dtau_dp[0], r->dtau_dp[1], r->plastic_slip[0],
+                 r->plastic_slip[1], r->state.elastic_slip[0], r->state.elastic_slip[1], r->state.accumulated_slip,
+                 r->dtau_dgamma[0], r->dtau_dgamma[1], r->dtau_dgamma[2], r->dtau_dgamma[3],
+                 r->dissipation_increment, r->state.dissipation);
 }
 
 void check_values(int status, const friction_law_evaluation& v) {
@@ -222,8 +268,10 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
       fuzz::require(same_bits(&array[i], &blank, sizeof blank), "stick_slip_array: a failure leaves the result untouched");
     else if (is_coulomb(law))
       fuzz::require(same_bits(&array[i], &scalar[i], sizeof blank), "stick_slip_array with Coulomb equals the scalar calls bit for bit");
-    else
+    else {
+      if (!update_close(array[i], scalar[i])) print_update_pair(n, contact, inputs[i], starts[i], array[i], scalar[i]);
       fuzz::require(update_close(array[i], scalar[i]), "stick_slip_array is within its tolerance of the scalar calls");
+    }
   }
 }
 

@@ -57,6 +57,18 @@ bool group_close(std::initializer_list<double> a, std::initializer_list<double> 
   return true;
 }
 
+// The dissipation is tau . plastic slip, and the plastic slip a difference of slips that cancels
+// when the return nearly keeps a point in stick: its scale is the traction limit times the largest slip.
+bool dissipation_close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
+  const double slip_scale = std::max({std::abs(b.plastic_slip[0]), std::abs(b.plastic_slip[1]),
+                                      std::abs(b.state.elastic_slip[0]), std::abs(b.state.elastic_slip[1]),
+                                      std::abs(b.state.accumulated_slip)});
+  const double scale = std::max({std::abs(b.dissipation_increment), std::abs(b.state.dissipation),
+                                 std::abs(b.traction_limit) * slip_scale});
+  return std::abs(a.dissipation_increment - b.dissipation_increment) <= 1e-13 * scale &&
+         std::abs(a.state.dissipation - b.state.dissipation) <= 1e-13 * scale;
+}
+
 ::testing::AssertionResult close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
   if (a.branch != b.branch || a.law_status != b.law_status || a.state.sliding != b.state.sliding)
     return ::testing::AssertionFailure() << "branch or status differs";
@@ -67,7 +79,7 @@ bool group_close(std::initializer_list<double> a, std::initializer_list<double> 
                   {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1], b.state.accumulated_slip}) &&
       group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
                   {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}) &&
-      group_close({a.dissipation_increment, a.state.dissipation}, {b.dissipation_increment, b.state.dissipation}) &&
+      dissipation_close(a, b) &&
       group_close({a.mu_s}, {b.mu_s});
   return ok ? ::testing::AssertionSuccess() : ::testing::AssertionFailure() << "values differ";
 }

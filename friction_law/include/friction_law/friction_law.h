@@ -170,8 +170,8 @@ FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p
 
 /* n points: out[i] = evaluate(p_n[i], R_a[i or 0], E[i or 0]); n_R_a and n_E are 1 (one value for
  * all points) or n. With n_R_a = n_E = 1 (one contact pair) the points go through SIMD blocks:
- * statuses and counters equal the scalar calls', every value within 1e-14 relative of them
- * (docs/performance-runtime.md); with per-point R_a or E bit for bit. Returns FRICTION_LAW_OK when every point has
+ * statuses and counters equal the scalar calls', every value within 1e-14 relative of them (1e-11
+ * where extrapolated; docs/performance-runtime.md); with per-point R_a or E bit for bit. Returns FRICTION_LAW_OK when every point has
  * values, else the first negative point status; FRICTION_LAW_INVALID_ARGUMENT (nothing written)
  * for NULL arrays, a size that is neither 1 nor n, or an unknown policy. */
 FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, size_t n, const double* p_n,
@@ -197,7 +197,9 @@ FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int sl
                                              friction_law_counters* counters);
 
 /* n points, each the scalar call with the law evaluated in SIMD blocks (one R_a and E): branches
- * and statuses equal, values within 1e-13 of the scalar call's (docs/performance-runtime.md).
+ * and statuses equal, values within 1e-13 of the scalar call's relative to their group (tractions
+ * to the limit, slips to the largest slip, the dissipation to limit x largest slip; 1e-11 where the
+ * law is extrapolated; docs/performance-runtime.md).
  * Replaying the same array gives the same bits. status (may be NULL) gets each point's
  * return value; a failed point keeps its old out[i]. Returns FRICTION_LAW_OK if every point
  * succeeded, else the first negative status; FRICTION_LAW_INVALID_ARGUMENT (nothing written) for

@@ -50,6 +50,9 @@ inline constexpr std::size_t batch_block_size = 128;
 // exp and log against libm's, propagated through |ln p_n| <= 16 and |exponent| <= 2); for
 // d tau_s/d p_n = mu_s + p_n d mu_s/d p_n relative to mu_s, the size of its two terms.
 inline constexpr double batch_tolerance = 1e-14;
+// The same for an extrapolated point (outside the box under the extrapolate policy): the 1-ulp
+// difference grows with |a ln x|, up to ~4e3 for any finite input and exponents |a| <= 3.
+inline constexpr double batch_extrapolation_tolerance = 1e-11;
 
 // The results of one block as arrays (structure of arrays), field i belonging to point i.
 struct BatchBlock {
@@ -128,7 +131,7 @@ public:
   // (p_n[i], R_a[i * R_a_step], E[i * E_step]) with R_a_step, E_step 0 (one value for the block) or 1.
   // With one R_a and E (a contact pair) the block runs SIMD loops with exp_log.hpp's exp and log:
   // statuses and in_range equal evaluate()'s, each value within batch_tolerance of it (relative;
-  // Coulomb bit for bit). Per-point R_a or E, and tables whose p_n nodes are not log-spaced, take
+  // batch_extrapolation_tolerance where extrapolated; Coulomb bit for bit). Per-point R_a or E, and tables whose p_n nodes are not log-spaced, take
   // the scalar path point by point: bit for bit.
   void evaluate_block(const double* p_n, const double* R_a, std::size_t R_a_step, const double* E, std::size_t E_step,
                       std::size_t n, OutOfRangePolicy policy, BatchBlock& out) const noexcept;
