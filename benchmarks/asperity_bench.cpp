@@ -10,13 +10,13 @@ using namespace friction_law::model;
 
 AsperityInputs with_adhesion() {
   AsperityInputs in = table_4_6_inputs(1.0);
-  in.adhesion = Adhesion{.work_of_adhesion = 0.071, .viscoelastic_work_of_adhesion = 0.34};  // Table 4.3 W_v
+  in.adhesion = Adhesion{.work_of_adhesion = 0.071, .viscoelastic_work_of_adhesion = 0.34}; // Table 4.3 W_v
   return in;
 }
 
 AsperityInputs with_ramp() {
   AsperityInputs in = table_4_6_inputs(1.0);
-  in.normal.ramp_time = 1.0;  // load rises over 1 s, then holds
+  in.normal.ramp_time = 1.0; // load rises over 1 s, then holds
   return in;
 }
 

@@ -29,7 +29,7 @@ constexpr double e_star = 1e7, spacing = 1e-6;
 
 struct Case {
   HeightMap surface;
-  double slope;  // h'_rms = sqrt(m2x + m2y)
+  double slope; // h'_rms = sqrt(m2x + m2y)
 };
 
 const Case& bench_case(std::size_t n) {
@@ -75,15 +75,16 @@ void report(benchmark::State& state, std::size_t n, const BemSolution& s, double
   state.counters["iters"] = benchmark::Counter(s.iterations, avg);
   state.counters["cpu_s"] = benchmark::Counter(cpu_per_solve, avg);
   // CPU time per CG iteration over N log2 N [ns]: constant when the cost grows as N log N.
-  state.counters["ns_per_it_NlogN"] = benchmark::Counter(1e9 * cpu_per_solve / (s.iterations * cells * std::log2(cells)), avg);
+  state.counters["ns_per_it_NlogN"] =
+      benchmark::Counter(1e9 * cpu_per_solve / (s.iterations * cells * std::log2(cells)), avg);
   state.counters["MiB"] = benchmark::Counter(solve_bytes(n) / (1024.0 * 1024.0), avg);
 }
 
 void BM_BemSolve(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const double load_ratio = static_cast<double>(state.range(1)) * 1e-3;  // p̄/(E* h'_rms)
+  const double load_ratio = static_cast<double>(state.range(1)) * 1e-3; // p̄/(E* h'_rms)
   const Case& c = bench_case(n);
-  BemSolver solver(n, n, spacing, spacing, true);  // kernel set-up is not timed
+  BemSolver solver(n, n, spacing, spacing, true); // kernel set-up is not timed
   const double load = load_ratio * e_star * c.slope * c.surface.length_x() * c.surface.length_y();
   BemSolution s;
   double cpu = 0.0;
@@ -102,7 +103,13 @@ void grid_sizes(benchmark::internal::Benchmark* b) {
   for (long n : {128, 256, 512, 1024})
     for (long ratio : {13, 62}) b->Args({n, ratio});
 }
-BENCHMARK(BM_BemSolve)->Apply(grid_sizes)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2)->MinTime(0.3);
+BENCHMARK(BM_BemSolve)
+    ->Apply(grid_sizes)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Threads(1)
+    ->Threads(2)
+    ->MinTime(0.3);
 
 // Ten loads from 1 % to 13 % contact on 512², each warm-started from the previous solution:
 // reports the mean iterations per solve along a path.

@@ -12,12 +12,11 @@
 
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
 
 namespace {
 
@@ -121,8 +120,8 @@ void evaluate_array(benchmark::State& state, friction_law_law* law) {
   const std::vector<double>& p = pressures();
   std::vector<friction_law_evaluation> out(p.size());
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        friction_law_evaluate_array(law, p.size(), p.data(), &R_a, 1, &E, 1, FRICTION_LAW_POLICY_DEFAULT, out.data(), nullptr));
+    benchmark::DoNotOptimize(friction_law_evaluate_array(law, p.size(), p.data(), &R_a, 1, &E, 1,
+                                                         FRICTION_LAW_POLICY_DEFAULT, out.data(), nullptr));
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(p.size()));
@@ -145,7 +144,8 @@ void stick_slip_array(benchmark::State& state, friction_law_law* law) {
     in[i] = {1e3 * std::exp(x * 9.21), {4e-8 * (x - 0.5), 2e-8 * (0.5 - x)}, 0};
   }
   for (auto _ : state) {
-    benchmark::DoNotOptimize(friction_law_stick_slip_array(law, 2, &c, n, in.data(), start.data(), out.data(), nullptr, nullptr));
+    benchmark::DoNotOptimize(
+        friction_law_stick_slip_array(law, 2, &c, n, in.data(), start.data(), out.data(), nullptr, nullptr));
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
@@ -216,7 +216,7 @@ void BM_AbaqusFric2D(benchmark::State& state) {
     fric_(&lm, tau, ddtddg, ddtddp, dslip, &sed, &sfd, ddtddt, &pnewdt, statev, dgam, &taulm, &press, &dpress, &ddpddh,
           slip, &kstep, &kinc, time, &dtime, &noel, name, name, name, &npt, &node, &npatch, coords, rcoord, drot, temp,
           predef, &nfdir, &mcrd, &npred, &nstatv, &chrlngth, props, &nprops, 80, 80, 80);
-    statev[0] = 1e-9;  // the solver hands back the start-of-increment state every time
+    statev[0] = 1e-9; // the solver hands back the start-of-increment state every time
     statev[1] = statev[2] = statev[3] = statev[4] = 0.0;
     benchmark::DoNotOptimize(tau);
     benchmark::ClobberMemory();
@@ -242,8 +242,9 @@ void BM_BuiltInCoulombFric2D(benchmark::State& state) {
 constexpr int vfriction_block = 136;
 struct VFrictionBlock {
   std::vector<double> fnormal, area, stick, ftangential;
-  VFrictionBlock() : fnormal(vfriction_block), area(vfriction_block, 1e-6), stick(vfriction_block),
-                     ftangential(2 * vfriction_block) {
+  VFrictionBlock()
+      : fnormal(vfriction_block), area(vfriction_block, 1e-6), stick(vfriction_block),
+        ftangential(2 * vfriction_block) {
     for (int k = 0; k < vfriction_block; ++k) {
       fnormal[k] = 0.01 * std::pow(100.0, static_cast<double>(k) / vfriction_block);
       stick[k] = (k % 2 == 0 ? 0.5 : 2.0) * 0.3 * fnormal[k];
@@ -260,9 +261,10 @@ void BM_AbaqusVFriction136(benchmark::State& state) {
   for (auto _ : state) {
     b.fnormal[0] = b.fnormal[0] < 0.015 ? b.fnormal[0] * 1.001 : 0.01;
     benchmark::DoNotOptimize(b.fnormal.data());
-    vfriction_(b.ftangential.data(), nullptr, &nblock, &nblock, &zero, &one, &one, &one, &nfricdir, &ndir, &zero, &nprops,
-               &zero, &zero, &zero, none, "", "", "", &zero, &zero, props, none, b.stick.data(), none, b.fnormal.data(),
-               b.area.data(), none, none, none, none, none, none, none, none, none, none, none, none, 0, 0, 0);
+    vfriction_(b.ftangential.data(), nullptr, &nblock, &nblock, &zero, &one, &one, &one, &nfricdir, &ndir, &zero,
+               &nprops, &zero, &zero, &zero, none, "", "", "", &zero, &zero, props, none, b.stick.data(), none,
+               b.fnormal.data(), b.area.data(), none, none, none, none, none, none, none, none, none, none, none, none,
+               0, 0, 0);
     benchmark::DoNotOptimize(b.ftangential.data());
     benchmark::ClobberMemory();
   }

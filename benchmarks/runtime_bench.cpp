@@ -33,7 +33,8 @@ double curved_delta(double p, double r, double e) {
 
 Law table_law(std::size_t n) {
   const ValidityBox b = header().box;
-  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, n), log_spaced(b.R_a.min, b.R_a.max, n), log_spaced(b.E.min, b.E.max, n)};
+  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, n), log_spaced(b.R_a.min, b.R_a.max, n),
+              log_spaced(b.E.min, b.E.max, n)};
   std::vector<double> tau(g.size()), delta(g.size());
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < n; ++j)
@@ -44,10 +45,10 @@ Law table_law(std::size_t n) {
   return Law(header(), TableLaw(std::move(g), std::move(tau), std::move(delta)));
 }
 
-Law power_law_3() {  // all three exponents non-zero: three logarithms, two exponentials
+Law power_law_3() { // all three exponents non-zero: three logarithms, two exponentials
   return Law(header(), PowerLaw({6e-12 * 1e10, 1.28, -1.4, -0.5}, PowerLawTerm{1e-12, 0.55, -0.45, -0.2}));
 }
-Law power_law_thesis() {  // eq. 7.1/7.2 in SI: two logarithms
+Law power_law_thesis() { // eq. 7.1/7.2 in SI: two logarithms
   return Law(header(), PowerLaw({6.0319268265681405e-12, 1.28, -1.4, 0.0}, PowerLawTerm{9.976e-13, 0.55, -0.45, 0.0}));
 }
 Law coulomb() { return Law(header(), CoulombLaw(0.3, 1e-6)); }
@@ -106,9 +107,18 @@ void batch(benchmark::State& state, const Law& law) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n_points));
 }
 
-const Law& coulomb_law() { static const Law l = coulomb(); return l; }
-const Law& thesis_law() { static const Law l = power_law_thesis(); return l; }
-const Law& general_law() { static const Law l = power_law_3(); return l; }
+const Law& coulomb_law() {
+  static const Law l = coulomb();
+  return l;
+}
+const Law& thesis_law() {
+  static const Law l = power_law_thesis();
+  return l;
+}
+const Law& general_law() {
+  static const Law l = power_law_3();
+  return l;
+}
 const Law& table(std::size_t n) {
   static const Law t8 = table_law(8), t16 = table_law(16), t32 = table_law(32);
   return n == 8 ? t8 : n == 16 ? t16 : t32;
@@ -153,7 +163,9 @@ void BM_BatchTable(benchmark::State& s) { batch(s, table(static_cast<std::size_t
 void BM_BatchSharedCoulomb(benchmark::State& s) { batch_shared_surface(s, coulomb_law()); }
 void BM_BlocksSharedCoulomb(benchmark::State& s) { blocks_shared_surface(s, coulomb_law()); }
 void BM_BlocksSharedPowerLawThesis(benchmark::State& s) { blocks_shared_surface(s, thesis_law()); }
-void BM_BlocksSharedTable(benchmark::State& s) { blocks_shared_surface(s, table(static_cast<std::size_t>(s.range(0)))); }
+void BM_BlocksSharedTable(benchmark::State& s) {
+  blocks_shared_surface(s, table(static_cast<std::size_t>(s.range(0))));
+}
 void BM_BatchSharedPowerLaw3(benchmark::State& s) { batch_shared_surface(s, general_law()); }
 void BM_BatchSharedPowerLawThesis(benchmark::State& s) { batch_shared_surface(s, thesis_law()); }
 void BM_BatchSharedTable(benchmark::State& s) { batch_shared_surface(s, table(static_cast<std::size_t>(s.range(0)))); }

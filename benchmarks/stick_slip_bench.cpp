@@ -26,7 +26,7 @@ void single(benchmark::State& state, int n, double f) {
   const SlipState start{{0.1 * d, 0.0}, 0.0, 0.0, false};
   StickSlipResult out;
   for (auto _ : state) {
-    in.slip_increment[0] = -in.slip_increment[0];  // changes every call: nothing can be hoisted
+    in.slip_increment[0] = -in.slip_increment[0]; // changes every call: nothing can be hoisted
     benchmark::DoNotOptimize(in);
     benchmark::DoNotOptimize(update_stick_slip(n, in, start, out));
     benchmark::DoNotOptimize(out);

@@ -13,7 +13,7 @@ const HeightMap& surface_1024() {
   static const HeightMap map = [] {
     ExponentialSurfaceSpec s;
     s.nx = s.ny = 1024;
-    s.beta_x = s.beta_y = 8e-6;  // β/Δx = 8
+    s.beta_x = s.beta_y = 8e-6; // β/Δx = 8
     return generate_exponential_surface(s);
   }();
   return map;

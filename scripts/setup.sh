@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gfortran valgrind
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes of the fuzz stage (scripts/fuzz_smoke.sh)
+  clang-format  # the layout check (scripts/check_format.sh, CTest format_check)
   gnuplot-nox fonts-dejavu-core python3
   python3-numpy python3-matplotlib python3-venv python3-setuptools python3-wheel  # Python bindings
   file  # CPack's Debian generator finds the binaries for dpkg-shlibdeps with it

@@ -41,6 +41,10 @@ add_test(NAME runtime_includes_no_model_header
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/friction_law -P ${CMAKE_CURRENT_SOURCE_DIR}/runtime/check_no_model_include.cmake)
 add_subdirectory(plugin)
 
+# Every C and C++ source as .clang-format lays it out (skipped without clang-format).
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format_check PROPERTIES SKIP_RETURN_CODE 77 LABELS style)
+
 # Constitutive models of the forming demo (fe_demo/materials), no deal.II needed.
 add_executable(fe_materials_tests ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/materials_test.cpp)
 target_link_libraries(fe_materials_tests PRIVATE fe_demo_materials GTest::gtest_main project_warnings)

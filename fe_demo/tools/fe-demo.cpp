@@ -24,7 +24,7 @@ int usage(const char* message) {
   return 2;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   std::string scene_file, output;

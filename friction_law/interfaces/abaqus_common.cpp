@@ -54,7 +54,8 @@ void report(const char* entry, const char* message) noexcept {
 
 bool read_props(const double* props, int nprops, friction_law_contact& contact, const char* entry) noexcept {
   if (nprops < 3 || props == nullptr) {
-    report(entry, "NPROPS must be >= 3: PROPS(1) = R_a [m], PROPS(2) = E [Pa], PROPS(3) = policy (0 clamp, 1 extrapolate, 2 error)");
+    report(entry, "NPROPS must be >= 3: PROPS(1) = R_a [m], PROPS(2) = E [Pa], PROPS(3) = policy (0 clamp, 1 "
+                  "extrapolate, 2 error)");
     return false;
   }
   const double ra = props[0], e = props[1], policy = props[2];
@@ -92,7 +93,7 @@ bool read_props(const double* props, int nprops, friction_law_contact& contact, 
 bool finite_pair(double a, double b) noexcept { return std::isfinite(a) && std::isfinite(b); }
 
 double friction_force(double limit, double stick) noexcept {
-  double force = stick < limit ? stick : limit;  // a NaN stick force falls through to the limit
+  double force = stick < limit ? stick : limit; // a NaN stick force falls through to the limit
   if (!std::isfinite(force)) {
     report("VFRICTION", "a point whose friction force is not finite (tau_s * area overflowed) got zero friction");
     return 0.0;

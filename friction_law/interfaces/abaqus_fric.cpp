@@ -18,7 +18,7 @@
 // is read as the start-of-increment state, so iterations and cut-backs replay correctly.
 #include "abaqus_common.hpp"
 
-#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
+#include "friction_law/abaqus_fric.h" // the definition below must match this declaration
 
 #include <cmath>
 #include <cstddef>
@@ -49,13 +49,13 @@ FricOutputs outputs_of(int n, const friction_law_stick_slip_result& r) noexcept 
     o.dslip[i] = r.plastic_slip[i];
     o.statev[i] = r.state.elastic_slip[i];
     energy += r.traction[i] * r.state.elastic_slip[i];
-    for (int j = 0; j < n; ++j) o.ddtddg[j * n + i] = r.dtau_dgamma[i * 2 + j];  // DDTDDG(i,j), column-major
+    for (int j = 0; j < n; ++j) o.ddtddg[j * n + i] = r.dtau_dgamma[i * 2 + j]; // DDTDDG(i,j), column-major
   }
   o.statev[n] = r.state.sliding ? 1.0 : 0.0;
   o.statev[n + 1] = r.state.accumulated_slip;
   o.statev[n + 2] = r.state.dissipation;
-  o.sed = 0.5 * energy;              // elastic energy of the tangential spring at the end [J/m^2]
-  o.sfd = r.dissipation_increment;   // frictional dissipation of the increment [J/m^2]
+  o.sed = 0.5 * energy;            // elastic energy of the tangential spring at the end [J/m^2]
+  o.sfd = r.dissipation_increment; // frictional dissipation of the increment [J/m^2]
   return o;
 }
 
@@ -65,11 +65,11 @@ bool all_finite(int n, const FricOutputs& o) noexcept {
   for (int i = 0; i < n; ++i) sum += o.tau[i] + o.ddtddp[i] + o.dslip[i];
   for (int i = 0; i < n * n; ++i) sum += o.ddtddg[i];
   for (int i = 0; i < n + 3; ++i) sum += o.statev[i];
-  return std::isfinite(sum);  // a NaN or inf term, or an overflowing sum: either is unusable
+  return std::isfinite(sum); // a NaN or inf term, or an overflowing sum: either is unusable
 }
 
-void write_outputs(int n, const FricOutputs& o, double* tau, double* ddtddg, double* ddtddp, double* dslip,
-                   double* sed, double* sfd, double* statev) noexcept {
+void write_outputs(int n, const FricOutputs& o, double* tau, double* ddtddg, double* ddtddp, double* dslip, double* sed,
+                   double* sfd, double* statev) noexcept {
   for (int i = 0; i < n; ++i) {
     tau[i] = o.tau[i];
     ddtddp[i] = o.ddtddp[i];
@@ -83,21 +83,21 @@ void write_outputs(int n, const FricOutputs& o, double* tau, double* ddtddg, dou
 
 } // namespace
 
-extern "C" FRICTION_LAW_API void fric_(
-    int* lm, double* tau, double* ddtddg, double* ddtddp, double* dslip, double* sed, double* sfd,
-    double* /*ddtddt*/, double* pnewdt, double* statev, const double* dgam, const double* /*taulm*/,
-    const double* press, const double* /*dpress*/, const double* /*ddpddh*/, const double* /*slip*/,
-    const int* /*kstep*/, const int* /*kinc*/, const double* /*time*/, const double* /*dtime*/,
-    const int* /*noel*/, const char* /*ciname*/, const char* /*slname*/, const char* /*msname*/,
-    const int* /*npt*/, const int* /*node*/, const int* /*npatch*/, const double* /*coords*/,
-    const double* /*rcoord*/, const double* /*drot*/, const double* /*temp*/, const double* /*predef*/,
-    const int* nfdir, const int* /*mcrd*/, const int* /*npred*/, const int* nstatv,
-    const double* /*chrlngth*/, const double* props, const int* nprops, std::size_t /*ciname_len*/,
-    std::size_t /*slname_len*/, std::size_t /*msname_len*/) {
-  if (*lm == 2) return;  // open contact: nothing to do, nothing written
+extern "C" FRICTION_LAW_API void
+fric_(int* lm, double* tau, double* ddtddg, double* ddtddp, double* dslip, double* sed, double* sfd, double* /*ddtddt*/,
+      double* pnewdt, double* statev, const double* dgam, const double* /*taulm*/, const double* press,
+      const double* /*dpress*/, const double* /*ddpddh*/, const double* /*slip*/, const int* /*kstep*/,
+      const int* /*kinc*/, const double* /*time*/, const double* /*dtime*/, const int* /*noel*/, const char* /*ciname*/,
+      const char* /*slname*/, const char* /*msname*/, const int* /*npt*/, const int* /*node*/, const int* /*npatch*/,
+      const double* /*coords*/, const double* /*rcoord*/, const double* /*drot*/, const double* /*temp*/,
+      const double* /*predef*/, const int* nfdir, const int* /*mcrd*/, const int* /*npred*/, const int* nstatv,
+      const double* /*chrlngth*/, const double* props, const int* nprops, std::size_t /*ciname_len*/,
+      std::size_t /*slname_len*/, std::size_t /*msname_len*/) {
+  if (*lm == 2) return; // open contact: nothing to do, nothing written
   const int n = *nfdir;
   if (n != 1 && n != 2) return fail(pnewdt, "NFDIR must be 1 or 2");
-  if (*nstatv < n + 3) return fail(pnewdt, "NSTATV must be >= NFDIR + 3 (elastic slip, sliding flag, accumulated slip, dissipation)");
+  if (*nstatv < n + 3)
+    return fail(pnewdt, "NSTATV must be >= NFDIR + 3 (elastic slip, sliding flag, accumulated slip, dissipation)");
   friction_law_contact contact;
   if (!friction_law::abaqus::read_props(props, *nprops, contact, "FRIC")) return fail(pnewdt, "bad PROPS");
   const friction_law_law* law = friction_law::abaqus::process_law();
@@ -128,5 +128,5 @@ extern "C" FRICTION_LAW_API void fric_(
   const FricOutputs o = outputs_of(n, r);
   if (!all_finite(n, o)) return fail(pnewdt, "a non-finite result (SED or a tangent overflowed); nothing was written");
   write_outputs(n, o, tau, ddtddg, ddtddp, dslip, sed, sfd, statev);
-  *lm = 0;                            // relative motion with TAU and tangents given (stick included)
+  *lm = 0; // relative motion with TAU and tangents given (stick included)
 }

@@ -12,23 +12,25 @@
 // no PNEWDT. A bad PROPS or a missing law gives 0 at every point.
 #include "abaqus_common.hpp"
 
-#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
+#include "friction_law/abaqus_fric.h" // the definition below must match this declaration
 
 #include <cstddef>
 
-extern "C" FRICTION_LAW_API void fric_coef_(
-    double* fcoef, double* fcoef_deriv, const int* nblock, const int* nprops, const int* /*ntemp*/,
-    const int* /*nfields*/, const int* /*jflags*/, const double* /*rdata*/, const char* /*surfint*/,
-    const char* /*surfslv*/, const char* /*surfmst*/, const double* props, const double* /*sliprate*/,
-    const double* pressure, const double* /*tempavg*/, const double* /*fieldavg*/,
-    std::size_t /*surfint_len*/, std::size_t /*surfslv_len*/, std::size_t /*surfmst_len*/) {
+extern "C" FRICTION_LAW_API void fric_coef_(double* fcoef, double* fcoef_deriv, const int* nblock, const int* nprops,
+                                            const int* /*ntemp*/, const int* /*nfields*/, const int* /*jflags*/,
+                                            const double* /*rdata*/, const char* /*surfint*/, const char* /*surfslv*/,
+                                            const char* /*surfmst*/, const double* props, const double* /*sliprate*/,
+                                            const double* pressure, const double* /*tempavg*/,
+                                            const double* /*fieldavg*/, std::size_t /*surfint_len*/,
+                                            std::size_t /*surfslv_len*/, std::size_t /*surfmst_len*/) {
   const int nb = *nblock;
   if (nb <= 0) return;
   const std::size_t stride = static_cast<std::size_t>(nb);
   friction_law_contact contact;
   const bool props_ok = friction_law::abaqus::read_props(props, *nprops, contact, "FRIC_COEF");
   const friction_law_law* law = props_ok ? friction_law::abaqus::process_law() : nullptr;
-  if (props_ok && law == nullptr) friction_law::abaqus::report("FRIC_COEF", "no law loaded (FRICTION_LAW_FILE or ./friction_law.json)");
+  if (props_ok && law == nullptr)
+    friction_law::abaqus::report("FRIC_COEF", "no law loaded (FRICTION_LAW_FILE or ./friction_law.json)");
   for (std::size_t k = 0; k < stride; ++k) {
     double mu = 0.0, dmu = 0.0;
     if (law != nullptr) {
@@ -41,9 +43,10 @@ extern "C" FRICTION_LAW_API void fric_coef_(
       } else if (status >= 0) {
         friction_law::abaqus::report("FRIC_COEF", "a non-finite coefficient was replaced by mu = 0");
       } else {
-        friction_law::abaqus::report("FRIC_COEF", status == FRICTION_LAW_OUT_OF_RANGE
-                                                      ? "a point outside the law's validity box (policy 2 = error) got mu = 0"
-                                                      : "a point without a valid pressure got mu = 0");
+        friction_law::abaqus::report("FRIC_COEF",
+                                     status == FRICTION_LAW_OUT_OF_RANGE
+                                         ? "a point outside the law's validity box (policy 2 = error) got mu = 0"
+                                         : "a point without a valid pressure got mu = 0");
       }
     }
     fcoef[k] = mu;

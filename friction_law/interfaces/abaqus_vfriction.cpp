@@ -20,32 +20,31 @@
 // nFricDir, nProps, props, fStickForce, fNormal, areaCont.
 #include "abaqus_common.hpp"
 
-#include "friction_law/abaqus_fric.h"  // the definition below must match this declaration
+#include "friction_law/abaqus_fric.h" // the definition below must match this declaration
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
 
-extern "C" FRICTION_LAW_API void vfriction_(
-    double* ftangential, double* /*state*/, const int* nblock, const int* /*nblockanal*/,
-    const int* /*nblockedge*/, const int* /*nnodstate*/, const int* /*nnodslv*/, const int* /*nnodmst*/,
-    const int* nfricdir, const int* /*ndir*/, const int* /*nstates*/, const int* nprops,
-    const int* /*ntemp*/, const int* /*nfields*/, const int* /*jflags*/, const double* /*rdata*/,
-    const char* /*surfint*/, const char* /*surfslv*/, const char* /*surfmst*/,
-    const int* /*jconslvuid*/, const int* /*jconmstuid*/, const double* props,
-    const double* /*dslipfric*/, const double* fstickforce, const double* /*ftangprev*/,
-    const double* fnormal, const double* areacont, const double* /*dircosn*/,
-    const double* /*dircossl*/, const double* /*shapeslv*/, const double* /*shapemst*/,
-    const double* /*coordslv*/, const double* /*coordmst*/, const double* /*velslv*/,
-    const double* /*velmst*/, const double* /*tempslv*/, const double* /*tempmst*/,
-    const double* /*fieldslv*/, const double* /*fieldmst*/, std::size_t /*surfint_len*/,
-    std::size_t /*surfslv_len*/, std::size_t /*surfmst_len*/) {
+extern "C" FRICTION_LAW_API void
+vfriction_(double* ftangential, double* /*state*/, const int* nblock, const int* /*nblockanal*/,
+           const int* /*nblockedge*/, const int* /*nnodstate*/, const int* /*nnodslv*/, const int* /*nnodmst*/,
+           const int* nfricdir, const int* /*ndir*/, const int* /*nstates*/, const int* nprops, const int* /*ntemp*/,
+           const int* /*nfields*/, const int* /*jflags*/, const double* /*rdata*/, const char* /*surfint*/,
+           const char* /*surfslv*/, const char* /*surfmst*/, const int* /*jconslvuid*/, const int* /*jconmstuid*/,
+           const double* props, const double* /*dslipfric*/, const double* fstickforce, const double* /*ftangprev*/,
+           const double* fnormal, const double* areacont, const double* /*dircosn*/, const double* /*dircossl*/,
+           const double* /*shapeslv*/, const double* /*shapemst*/, const double* /*coordslv*/,
+           const double* /*coordmst*/, const double* /*velslv*/, const double* /*velmst*/, const double* /*tempslv*/,
+           const double* /*tempmst*/, const double* /*fieldslv*/, const double* /*fieldmst*/,
+           std::size_t /*surfint_len*/, std::size_t /*surfslv_len*/, std::size_t /*surfmst_len*/) {
   const int nb = *nblock, nf = *nfricdir;
   if (nb <= 0 || nf <= 0) return;
   friction_law_contact contact;
   const bool props_ok = friction_law::abaqus::read_props(props, *nprops, contact, "VFRICTION");
   const friction_law_law* law = props_ok ? friction_law::abaqus::process_law() : nullptr;
-  if (props_ok && law == nullptr) friction_law::abaqus::report("VFRICTION", "no law loaded (FRICTION_LAW_FILE or ./friction_law.json)");
+  if (props_ok && law == nullptr)
+    friction_law::abaqus::report("VFRICTION", "no law loaded (FRICTION_LAW_FILE or ./friction_law.json)");
   // The law for a chunk of points in one array call (SIMD inside, one R_a and E per contact pair),
   // then the force point by point. A point without contact is evaluated at a NaN pressure (cheap,
   // status invalid input) and neither read nor reported.
@@ -70,9 +69,10 @@ extern "C" FRICTION_LAW_API void vfriction_(
         if (status >= 0) {
           force = friction_law::abaqus::friction_force(e[i].tau_s * area, fstickforce[k]);
         } else {
-          friction_law::abaqus::report("VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
-                                                        ? "a point outside the law's validity box (policy 2 = error) got zero friction"
-                                                        : "a point with an invalid pressure got zero friction");
+          friction_law::abaqus::report(
+              "VFRICTION", status == FRICTION_LAW_OUT_OF_RANGE
+                               ? "a point outside the law's validity box (policy 2 = error) got zero friction"
+                               : "a point with an invalid pressure got zero friction");
         }
       }
       double* f = ftangential + k * static_cast<std::size_t>(nf);

@@ -19,8 +19,8 @@ static int evaluate(const friction_law_law* law, double R_a, double E, int n, ch
   for (int i = 0; i < n; ++i) pressure[i] = strtod(p[i], NULL);
   friction_law_evaluate_array(law, (size_t)n, pressure, &R_a, 1, &E, 1, FRICTION_LAW_POLICY_DEFAULT, e, NULL);
   for (int i = 0; i < n; ++i)
-    printf("%a %a %a %a %a %a %d %d\n", e[i].mu_s, e[i].tau_s, e[i].delta_l, e[i].dmu_dp, e[i].dtau_dp,
-           e[i].ddelta_dp, e[i].in_range, e[i].status);
+    printf("%a %a %a %a %a %a %d %d\n", e[i].mu_s, e[i].tau_s, e[i].delta_l, e[i].dmu_dp, e[i].dtau_dp, e[i].ddelta_dp,
+           e[i].in_range, e[i].status);
   return 0;
 }
 
@@ -33,8 +33,8 @@ static int stick_slip(const friction_law_law* law, double R_a, double E, double 
     friction_law_stick_slip_result r;
     const int status = friction_law_stick_slip(law, 1, &contact, &in, &state, &r, NULL);
     if (status < 0) return fprintf(stderr, "stick/slip: %s\n", friction_law_status_name(status)), 1;
-    printf("%a %a %a %a %a %a %a %d\n", r.traction[0], r.dtau_dgamma[0], r.plastic_slip[0], r.mu_s,
-           r.traction_limit, r.state.elastic_slip[0], r.state.dissipation, r.branch);
+    printf("%a %a %a %a %a %a %a %d\n", r.traction[0], r.dtau_dgamma[0], r.plastic_slip[0], r.mu_s, r.traction_limit,
+           r.state.elastic_slip[0], r.state.dissipation, r.branch);
     state = r.state;
   }
   return 0;
@@ -47,9 +47,8 @@ int main(int argc, char** argv) {
   if (friction_law_load_file(argv[2], &law, error, sizeof error) != FRICTION_LAW_OK)
     return fprintf(stderr, "%s\n", error), 1;
   const double R_a = strtod(argv[3], NULL), E = strtod(argv[4], NULL);
-  const int rc = strcmp(argv[1], "eval") == 0
-                     ? evaluate(law, R_a, E, argc - 5, argv + 5)
-                     : stick_slip(law, R_a, E, strtod(argv[5], NULL), argc - 6, argv + 6);
+  const int rc = strcmp(argv[1], "eval") == 0 ? evaluate(law, R_a, E, argc - 5, argv + 5)
+                                              : stick_slip(law, R_a, E, strtod(argv[5], NULL), argc - 6, argv + 6);
   friction_law_free(law);
   return rc;
 }

@@ -24,7 +24,8 @@ void expect_bad_input(const std::string& args, const std::string& parameter) {
 
 TEST(AsperityCli, DefaultsAreTable46AtOneNewton) {
   const auto j = asperity_json("");
-  for (const char* key : {"t_max", "F_s", "mu_s", "delta_l", "a", "p_max", "sliding_at_start", "tau_mean", "F_a", "curve"})
+  for (const char* key :
+       {"t_max", "F_s", "mu_s", "delta_l", "a", "p_max", "sliding_at_start", "tau_mean", "F_a", "curve"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["t_max"].get<double>(), 21.41, 0.01);
   EXPECT_NEAR(j["F_s"].get<double>(), 0.0313, 0.0001);
@@ -37,7 +38,7 @@ TEST(AsperityCli, ConfigFileIsReadAndCommandLineOverridesIt) {
   const std::string config = std::string("--config ") + TEST_DATA_DIR + "/asperity_table_4_7.json";
   const auto from_file = asperity_json(config);
   const auto overridden = asperity_json(config + " --Fn 1e-4");
-  EXPECT_LT(from_file["a"].get<double>(), 1e-5);  // a 50 µm asperity at 10 µN
+  EXPECT_LT(from_file["a"].get<double>(), 1e-5); // a 50 µm asperity at 10 µN
   EXPECT_GT(overridden["F_s"].get<double>(), from_file["F_s"].get<double>());
 }
 
@@ -95,6 +96,6 @@ TEST(AsperityCli, TemperatureShiftsTheBulkByWlf) {
   EXPECT_GT(cold["wlf_shift_factor"].get<double>(), 1.0);
   EXPECT_LT(cold["F_s"].get<double>(), base["F_s"].get<double>());
   const auto hot = asperity_json("--curve-points 0 --temperature 353.15");
-  EXPECT_TRUE(hot.contains("warnings"));  // beyond Tg + 100 K for PU 95
+  EXPECT_TRUE(hot.contains("warnings")); // beyond Tg + 100 K for PU 95
   expect_bad_input("--temperature -5", "--temperature = -5");
 }

@@ -46,8 +46,11 @@ TEST(AsperityContactHistory, AdhesiveSeriesFollowsEquationsB9ToB12) {
   const auto& h = j["contact_history"];
   ASSERT_EQ(h["a_1v"].size(), 3u);
   const double fn = 1e-5, fn1 = h["F_n1"][0].get<double>();
-  EXPECT_NEAR(fn1, fn + 3.0 * 0.34 * std::numbers::pi * 5e-5 + std::sqrt(6.0 * 0.071 * std::numbers::pi * 5e-5 * fn +
-                                                               std::pow(3.0 * 0.34 * std::numbers::pi * 5e-5, 2)), 1e-15);
+  EXPECT_NEAR(
+      fn1,
+      fn + 3.0 * 0.34 * std::numbers::pi * 5e-5 +
+          std::sqrt(6.0 * 0.071 * std::numbers::pi * 5e-5 * fn + std::pow(3.0 * 0.34 * std::numbers::pi * 5e-5, 2)),
+      1e-15);
   for (int i = 0; i < 3; ++i) {
     const double a1 = h["a_1v"][i].get<double>(), ac = h["a_cv"][i].get<double>();
     EXPECT_GT(a1, h["a_v"][i].get<double>());

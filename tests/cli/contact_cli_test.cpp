@@ -15,7 +15,7 @@ TEST(ContactCli, StatisticalJsonHasTheDocumentedKeys) {
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"separation", "n_contacts", "A_r", "area_fraction", "F_s", "mu_s", "delta_l", "curve"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_NEAR(j["mu_s"].get<double>(), 1.045, 0.01);  // Table 5.1 with the Table 5.2 law, F_nt = 10 N
+  EXPECT_NEAR(j["mu_s"].get<double>(), 1.045, 0.01); // Table 5.1 with the Table 5.2 law, F_nt = 10 N
   EXPECT_EQ(j["curve"]["F_stick"].back().get<double>(), 0.0);
 }
 
@@ -36,8 +36,8 @@ TEST(ContactCli, CompareReportsBothLocalLawsAndTheirTimes) {
 }
 
 TEST(ContactCli, BadInputExitsTwo) {
-  for (const char* args : {"contact", "contact --load 1 --nominal-pressure 1", "contact --load -3", "contact --load 1 --sigma-s 0",
-                           "contact --load 1 --model nope"}) {
+  for (const char* args : {"contact", "contact --load 1 --nominal-pressure 1", "contact --load -3",
+                           "contact --load 1 --sigma-s 0", "contact --load 1 --model nope"}) {
     const ToolResult r = run_tool(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_FALSE(r.err.empty());
@@ -52,7 +52,8 @@ namespace {
 const std::string& test_surface() {
   static const std::string path = [] {
     const std::string p = "/tmp/friction-law-contact-" + std::to_string(getpid()) + ".gsf";
-    const ToolResult r = run_tool("surface generate --nx 128 --dx 3e-6 --Rq 1.6e-8 --beta-x 15e-6 --seed 3 --output " + p);
+    const ToolResult r =
+        run_tool("surface generate --nx 128 --dx 3e-6 --Rq 1.6e-8 --beta-x 15e-6 --seed 3 --output " + p);
     EXPECT_EQ(r.status, 0) << r.err;
     return p;
   }();
@@ -74,7 +75,7 @@ TEST(ContactCli, EveryModelOnASurfaceReportsTheCommonKeys) {
                             "delta_l", "separation", "F_nt", "A_n", "p_n", "curve"})
       EXPECT_TRUE(j.contains(key)) << model << ": " << key;
     EXPECT_EQ(j["model"], model);
-    EXPECT_NEAR(j["A_n"].get<double>(), 384e-6 * 384e-6, 1e-15);  // the map area by default
+    EXPECT_NEAR(j["A_n"].get<double>(), 384e-6 * 384e-6, 1e-15); // the map area by default
     EXPECT_NEAR(j["F_nt"].get<double>(), 1e4 * 384e-6 * 384e-6, 1e-12);
     EXPECT_GT(j["mu_s"].get<double>(), 0.0);
   }
@@ -96,7 +97,8 @@ TEST(ContactCli, SpotTableAndFieldFiles) {
   double load = 0.0;
   for (const auto& f : t["load"]) load += f.get<double>();
   EXPECT_NEAR(load / 4e-4, 1.0, 1e-6);
-  for (const char* key : {"area", "radius", "t_max", "F_s", "delta_l", "x", "y"}) EXPECT_EQ(t[key].size(), t["load"].size());
+  for (const char* key : {"area", "radius", "t_max", "F_s", "delta_l", "x", "y"})
+    EXPECT_EQ(t[key].size(), t["load"].size());
   for (const std::string& f : {base + "-p.gsf", base + "-s.gsf"}) {
     const ToolResult r = run_tool("surface analyze --form none --json --input " + f);
     EXPECT_EQ(r.status, 0) << f << ": " << r.err;
@@ -108,7 +110,8 @@ TEST(ContactCli, BemSolvesWithTheDocumentedKeys) {
   const ToolResult r = run_tool("contact --model bem --surface " + test_surface() + " --periodic --load 4e-4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"n_spots", "A_r", "area_fraction", "mean_pressure", "p_max", "iterations", "F_s", "mu_s", "delta_l"})
+  for (const char* key :
+       {"n_spots", "A_r", "area_fraction", "mean_pressure", "p_max", "iterations", "F_s", "mu_s", "delta_l"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["iterations"].get<double>(), 0.0);
   EXPECT_GT(j["n_spots"].get<double>(), 0.0);
@@ -134,7 +137,7 @@ TEST(ContactCli, StatisticalWithoutSurfaceAlsoHasTheSharedKeys) {
 
 TEST(ContactCli, ElasticModulusOrCreepTimeSetTheCompliance) {
   const auto e = contact_json("--model deterministic --load 4e-4 --E-star 1.28e8 --curve-points 0");
-  EXPECT_NEAR(e["phi"].get<double>(), 2.0 / 1.28e8, 1e-20);  // φ = 2/E*
+  EXPECT_NEAR(e["phi"].get<double>(), 2.0 / 1.28e8, 1e-20); // φ = 2/E*
   // Creep: at a later time the same load covers more area (SLS of Table 5.4).
   const auto early = contact_json("--model deterministic --load 4e-4 --time 0 --curve-points 0");
   const auto late = contact_json("--model deterministic --load 4e-4 --time 20 --curve-points 0");
@@ -145,8 +148,11 @@ TEST(ContactCli, ElasticModulusOrCreepTimeSetTheCompliance) {
 TEST(ContactCli, PressureFieldRendersAsPng) {
   const std::string base = std::string(::testing::TempDir()) + "static-friction-png-" + std::to_string(::getpid());
   ASSERT_EQ(run_tool("contact --model bem --surface " + test_surface() + " --periodic --load 4e-4 --write-pressure " +
-                     base + ".gsf --curve-points 0").status, 0);
-  const std::string cmd = "bash " + std::string(SOURCE_DIR) + "/scripts/gsf_png.sh " + base + ".gsf " + base + ".png test";
+                     base + ".gsf --curve-points 0")
+                .status,
+            0);
+  const std::string cmd =
+      "bash " + std::string(SOURCE_DIR) + "/scripts/gsf_png.sh " + base + ".gsf " + base + ".png test";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream png(base + ".png", std::ios::binary);
   char magic[8] = {};

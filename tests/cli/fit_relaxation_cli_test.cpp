@@ -11,7 +11,8 @@ using cli_test::temp_csv;
 
 TEST(FitRelaxationCli, JsonHasTheSlsParametersAndStatistics) {
   const auto j = run_json("fit-relaxation --csv " + synthetic_csv + " --t-max 30");
-  for (const char* key : {"g1", "g2", "eta1", "E", "rms_residual", "relative_rms", "r_squared", "iterations", "converged"})
+  for (const char* key :
+       {"g1", "g2", "eta1", "E", "rms_residual", "relative_rms", "r_squared", "iterations", "converged"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["g1"].get<double>(), 6.43e7, 0.003 * 6.43e7);
   EXPECT_NEAR(j["g2"].get<double>(), 2.34e8, 0.01 * 2.34e8);
@@ -49,9 +50,11 @@ TEST(FitRelaxationCli, TableOutputNamesTheParameters) {
 TEST(FitRelaxationCli, BadInputExitsWithTwo) {
   expect_bad_input("fit-relaxation", "--csv is required");
   expect_bad_input("fit-relaxation --csv /nonexistent/x.csv", "/nonexistent/x.csv: cannot open");
-  expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --t-max -1", "--t-max = -1: valid range is finite and > 0");
+  expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --t-max -1",
+                   "--t-max = -1: valid range is finite and > 0");
   expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --t-max 0.5", ">= 4");
-  expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --prony-branches 9", "--prony-branches = 9: valid range is [1, 8]");
+  expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --prony-branches 9",
+                   "--prony-branches = 9: valid range is [1, 8]");
   expect_bad_input("fit-relaxation --csv " + synthetic_csv + " --prony-branches 2.5", "an integer in [1, 8]");
   const std::string truncated = temp_csv("truncated", "time_s,psi_Pa\n0,6.4e7\n1,6.0e7\n2,\n");
   expect_bad_input("fit-relaxation --csv " + truncated, truncated + ":4: empty modulus field");

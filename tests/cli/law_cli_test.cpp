@@ -90,7 +90,7 @@ TEST(TableCli, WritesCsvWithUnitsAndTheLawValues) {
       std::getline(s, cell, ',');
       x = std::stod(cell);
     }
-    EXPECT_EQ(v[1], 0.3e-6);  // the box's single R_a is the default
+    EXPECT_EQ(v[1], 0.3e-6); // the box's single R_a is the default
     EXPECT_NEAR(v[3], 0.0082 * std::pow(v[0], 0.28), 1e-15);
     EXPECT_NEAR(v[4], v[3] * v[0], 1e-9 * v[4]);
     EXPECT_EQ(v[6], 1.0);
@@ -104,7 +104,8 @@ TEST(TableCli, WritesCsvWithUnitsAndTheLawValues) {
 TEST(TableCli, BadInputExitsTwo) {
   expect_bad_input("table " + mu_law + " --p-min 1e3 --p-max 1e6 --n-p 4.5 --output /tmp/x.csv", "invalid --n-p = 4.5");
   expect_bad_input("table " + mu_law + " --p-min 1e6 --p-max 1e3 --output /tmp/x.csv", "invalid --p-max");
-  expect_bad_input("table " + mu_law + " --p-min 1e3 --p-max 1e7 --policy error --output /tmp/x.csv", "outside the validity box");
+  expect_bad_input("table " + mu_law + " --p-min 1e3 --p-max 1e7 --policy error --output /tmp/x.csv",
+                   "outside the validity box");
   expect_bad_input("table " + mu_law + " --p-min 1e3 --p-max 1e6 --output /no/dir/x.csv", "invalid --output");
   expect_bad_input("table " + mu_law + " --p-min 1e3 --p-max 1e6", "option --output is required");
 }

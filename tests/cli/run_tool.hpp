@@ -2,15 +2,15 @@
 // Runs the friction-law executable as a user would and captures its exit status and output.
 #include <array>
 #include <cstdio>
-#include <string>
 #include <cstdlib>
+#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
 
 struct ToolResult {
-  int status;       // exit status
-  std::string out;  // stdout
-  std::string err;  // stderr
+  int status;      // exit status
+  std::string out; // stdout
+  std::string err; // stderr
 };
 
 inline ToolResult run_tool(const std::string& args) {

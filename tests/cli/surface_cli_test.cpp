@@ -14,8 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class SurfaceCli : public ScratchDirectoryTest {
-};
+class SurfaceCli : public ScratchDirectoryTest {};
 
 nlohmann::json parse(const ToolResult& r) {
   EXPECT_EQ(r.status, 0) << r.err;
@@ -39,7 +38,7 @@ TEST_F(SurfaceCli, GenerateThenAnalyzeReportsEveryKeyInSi) {
   for (const char* key : {"Ra", "Rq", "Sk", "Ku", "summit_density", "summit_radius", "sigma_s", "s_a", "n_summits",
                           "m0", "m2", "m4", "alpha", "corr_length_x", "corr_length_y"})
     EXPECT_TRUE(j.contains(key) && j[key].is_number()) << key;
-  EXPECT_NEAR(j["Rq"].get<double>(), 1e-6, 1e-7 * 1e-6);  // float32 storage only
+  EXPECT_NEAR(j["Rq"].get<double>(), 1e-6, 1e-7 * 1e-6); // float32 storage only
   EXPECT_NEAR(j["corr_length_x"].get<double>(), 8e-6, 0.2 * 8e-6);
   EXPECT_NEAR(j["Ku"].get<double>(), 3.0, 0.3);
   EXPECT_EQ(j["meta.beta_x_over_dx"], "8");
@@ -51,19 +50,22 @@ TEST_F(SurfaceCli, PositionalFileAndInputOptionAgree) {
   const auto a = parse(run_tool("surface analyze " + txt + " --json"));
   const auto b = parse(run_tool("surface analyze --input " + txt + " --json"));
   EXPECT_EQ(a["Rq"], b["Rq"]);
-  EXPECT_EQ(a["form"], "plane");  // the default
+  EXPECT_EQ(a["form"], "plane"); // the default
 }
 
 TEST_F(SurfaceCli, SelfAffineConvertsBetweenAllFormats) {
   const std::string txt = file("a.txt"), xyz = file("a.xyz"), gsf = file("a.gsf");
   ASSERT_EQ(run_tool("surface generate --kind self-affine --nx 128 --ny 64 --Rq 2e-7 --hurst 0.7 --lambda-short 4e-6 "
-                     "--lambda-long 6.4e-5 --output " + txt).status, 0);
+                     "--lambda-long 6.4e-5 --output " +
+                     txt)
+                .status,
+            0);
   ASSERT_EQ(run_tool("surface convert --input " + txt + " --output " + xyz).status, 0);
   ASSERT_EQ(run_tool("surface convert --input " + xyz + " --output " + gsf).status, 0);
   const auto t = parse(run_tool("surface analyze " + txt + " --form none --json"));
   const auto x = parse(run_tool("surface analyze " + xyz + " --form none --json"));
   const auto g = parse(run_tool("surface analyze " + gsf + " --form none --json"));
-  EXPECT_EQ(t["Rq"], x["Rq"]);  // text formats are exact
+  EXPECT_EQ(t["Rq"], x["Rq"]); // text formats are exact
   EXPECT_NEAR(g["Rq"].get<double>(), t["Rq"].get<double>(), 1e-6 * t["Rq"].get<double>());
   EXPECT_EQ(g["nx"], 128);
   EXPECT_EQ(g["ny"], 64);
@@ -82,13 +84,16 @@ TEST_F(SurfaceCli, HistogramSeriesIsInTheJson) {
 TEST_F(SurfaceCli, BadInputsExitWithTwoAndOneLine) {
   const std::string out = " --output " + file("x.gsf");
   expect_bad_input("surface generate --Rq -1 --beta-x 1e-5" + out, "invalid --Rq = -1: valid range is finite and > 0");
-  expect_bad_input("surface generate --Rq 1e-6 --beta-x 1e-3" + out, "invalid --beta-x = 0.001: valid range is (0, 0.000128)");
-  expect_bad_input("surface generate --nx 2.5 --Rq 1e-6 --beta-x 1e-6" + out, "invalid --nx = 2.5: valid range is integers");
+  expect_bad_input("surface generate --Rq 1e-6 --beta-x 1e-3" + out,
+                   "invalid --beta-x = 0.001: valid range is (0, 0.000128)");
+  expect_bad_input("surface generate --nx 2.5 --Rq 1e-6 --beta-x 1e-6" + out,
+                   "invalid --nx = 2.5: valid range is integers");
   expect_bad_input("surface generate --Rq 1e-6 --Ra 1e-6 --beta-x 1e-6" + out, "either --Rq or --Ra");
   expect_bad_input("surface generate --Rq 1e-6" + out, "--beta-x is required");
   expect_bad_input("surface generate --kind self-affine --Rq 1e-6 --lambda-short 1e-6 --lambda-long 1e-4" + out,
                    "invalid --lambda-short = 1e-06: valid range is [2e-06");
-  expect_bad_input("surface generate --Rq 1e-6 --beta-x 1e-6 --output " + file("x.png"), "unknown height-map extension");
+  expect_bad_input("surface generate --Rq 1e-6 --beta-x 1e-6 --output " + file("x.png"),
+                   "unknown height-map extension");
   expect_bad_input("surface analyze " + file("absent.gsf"), "cannot open for reading");
   expect_bad_input("surface frobnicate", "unknown surface action 'frobnicate'");
   expect_bad_input("surface analyze " + file("a.txt") + " --form cone", "invalid --form = 'cone'");
@@ -98,7 +103,9 @@ TEST_F(SurfaceCli, MalformedFileExitsWithTwoNamingFileAndLine) {
   std::ofstream(file("bad.txt")) << "# dx = 1e-6 m\n# dy = 1e-6 m\n1 2 3\n4 five 6\n";
   expect_bad_input("surface analyze " + file("bad.txt"), "bad.txt:4: value 2 'five' is not a finite number");
   std::ofstream(file("bad.gsf"), std::ios::binary) << std::string("Gwyddion Simple Field 1.0\nXRes = 4\nYRes = 4\n"
-                                                                   "XReal = 1\nYReal = 1\n\0\0\0\0", 68) << "abc";
+                                                                  "XReal = 1\nYReal = 1\n\0\0\0\0",
+                                                                  68)
+                                                   << "abc";
   expect_bad_input("surface analyze " + file("bad.gsf"), "truncated GSF data");
 }
 
@@ -119,7 +126,7 @@ TEST_F(SurfaceCli, SummitListMatchesTheSummitCount) {
   EXPECT_EQ(list["x"].size(), j["n_summits"].get<std::size_t>());
   EXPECT_EQ(list["z"].size(), list["y"].size());
   for (const auto& x : list["x"]) {
-    EXPECT_GE(x.get<double>(), 1e-6);  // summits need a neighbour on each side
+    EXPECT_GE(x.get<double>(), 1e-6); // summits need a neighbour on each side
     EXPECT_LE(x.get<double>(), 62e-6);
   }
 }

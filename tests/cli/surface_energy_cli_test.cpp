@@ -28,7 +28,7 @@ TEST(SurfaceEnergyCli, ChibowskiReproducesTable33InJoulePerSquareMetre) {
   const auto al = run_json("surface-energy --method chibowski --liquid water --theta-advancing 63 --theta-receding 38");
   EXPECT_NEAR(al.at("gamma_s").get<double>(), 0.047, 0.0005);
   EXPECT_DOUBLE_EQ(al.at("gamma_l").get<double>(), 0.0728);
-  const auto ff80 = run_json("surface-energy --theta-advancing 92 --theta-receding 56");  // chibowski, water by default
+  const auto ff80 = run_json("surface-energy --theta-advancing 92 --theta-receding 56"); // chibowski, water by default
   EXPECT_NEAR(ff80.at("gamma_s").get<double>(), 0.027, 0.0005);
 }
 
@@ -37,7 +37,7 @@ TEST(SurfaceEnergyCli, EquationOfStateUsesTheAdvancingAngle) {
   const double gs = j.at("gamma_s").get<double>(), gsl = j.at("gamma_sl").get<double>();
   EXPECT_GT(gs, 0.0);
   EXPECT_LT(gs, 0.064);
-  EXPECT_NEAR(0.064 * cos_deg(70), gs - gsl, 1e-12);  // Young, eq. 3.10
+  EXPECT_NEAR(0.064 * cos_deg(70), gs - gsl, 1e-12); // Young, eq. 3.10
   EXPECT_NEAR(j.at("W_SL").get<double>(), 0.064 * (1 + cos_deg(70)), 1e-12);
   EXPECT_FALSE(j.contains("warnings"));
 }
@@ -45,7 +45,8 @@ TEST(SurfaceEnergyCli, EquationOfStateUsesTheAdvancingAngle) {
 TEST(SurfaceEnergyCli, ComponentsReturnEveryComponent) {
   const auto j = run_json("surface-energy --method components --liquid diiodomethane --theta-advancing 40 "
                           "--liquid2 water --theta2 70 --liquid3 formamide --theta3 50");
-  for (const char* key : {"gamma_s", "gamma_lw", "gamma_plus", "gamma_minus", "gamma_ab"}) ASSERT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"gamma_s", "gamma_lw", "gamma_plus", "gamma_minus", "gamma_ab"})
+    ASSERT_TRUE(j.contains(key)) << key;
   const double lw = j["gamma_lw"], plus = j["gamma_plus"], minus = j["gamma_minus"];
   EXPECT_NEAR(j["gamma_ab"].get<double>(), 2 * std::sqrt(plus * minus), 1e-15);
   EXPECT_NEAR(j["gamma_s"].get<double>(), lw + j["gamma_ab"].get<double>(), 1e-15);
@@ -72,7 +73,7 @@ TEST(SurfaceEnergyCli, HelpSaysAnglesAreInDegrees) {
 
 TEST(WorkOfAdhesionCli, GeometricMeanAndDupre) {
   const auto gm = run_json("work-of-adhesion --gamma1 0.027 --gamma2 0.047");
-  EXPECT_NEAR(gm.at("W12").get<double>(), 0.071, 0.0005);  // Table 3.4, Fibroflex 80 - aluminium
+  EXPECT_NEAR(gm.at("W12").get<double>(), 0.071, 0.0005); // Table 3.4, Fibroflex 80 - aluminium
   EXPECT_EQ(gm.at("method"), "geometric-mean");
   const auto d = run_json("work-of-adhesion --gamma1 0.05 --gamma2 0.03 --gamma12 0.01");
   EXPECT_NEAR(d.at("W12").get<double>(), 0.07, 1e-15);
@@ -87,7 +88,7 @@ TEST(AdhesionMapCli, ReproducesTable41) {
   EXPECT_EQ(j.at("regime"), "JKR");
   EXPECT_NEAR(j.at("F_pull_off_JKR").get<double>(), 1.5 * std::numbers::pi * 0.0712461 * 5e-5, 1e-15);
   EXPECT_NEAR(j.at("F_pull_off_DMT").get<double>(), 2.0 * std::numbers::pi * 0.0712461 * 5e-5, 1e-15);
-  EXPECT_DOUBLE_EQ(j.at("E_star").get<double>(), 38e6 / 0.75);  // ν = 0.5 by default
+  EXPECT_DOUBLE_EQ(j.at("E_star").get<double>(), 38e6 / 0.75); // ν = 0.5 by default
 }
 
 TEST(AdhesionMapCli, StiffContactIsNotJkr) {
@@ -99,7 +100,8 @@ TEST(AdhesionMapCli, StiffContactIsNotJkr) {
 TEST(AdhesionEnergyCli, BadInputExitsWithTwoAndNamesTheParameter) {
   expect_bad_input("adhesion-map --R -5e-5 --Fn 1e-5 --E 38e6 --W12 0.071 --z0 3e-10", {"--R", "-5e-5", "> 0"});
   expect_bad_input("adhesion-map --R 5e-5 --Fn 1e-5 --E nan --W12 0.071 --z0 3e-10", {"--E", "nan", "> 0"});
-  expect_bad_input("adhesion-map --R 5e-5 --Fn 1e-5 --E 38e6 --W12 0.071 --z0 3e-10 --nu 0.7", {"--nu", "0.7", "[0, 0.5]"});
+  expect_bad_input("adhesion-map --R 5e-5 --Fn 1e-5 --E 38e6 --W12 0.071 --z0 3e-10 --nu 0.7",
+                   {"--nu", "0.7", "[0, 0.5]"});
   expect_bad_input("adhesion-map --R 5e-5 --Fn 1e-5 --E 38e6 --W12 0.071", {"--z0", "required"});
   expect_bad_input("adhesion-map --R 5e-5 --Fn -1 --E 38e6 --W12 0.071 --z0 3e-10", {"--Fn", "-1", ">= 0"});
   expect_bad_input("work-of-adhesion --gamma1 0 --gamma2 0.047", {"--gamma1", "0", "> 0"});
@@ -108,8 +110,10 @@ TEST(AdhesionEnergyCli, BadInputExitsWithTwoAndNamesTheParameter) {
   expect_bad_input("surface-energy --liquid mercury --theta-advancing 60 --theta-receding 30",
                    {"--liquid", "mercury", "water|glycerol"});
   expect_bad_input("surface-energy --theta-advancing 40 --theta-receding 50", {"--theta-receding", "50", "[0, 40]"});
-  expect_bad_input("surface-energy --theta-advancing 200 --theta-receding 50", {"--theta-advancing", "200", "[0, 180]"});
-  expect_bad_input("surface-energy --method equation-of-state --theta-advancing 0", {"--theta-advancing", "0", "(0, 180)"});
+  expect_bad_input("surface-energy --theta-advancing 200 --theta-receding 50",
+                   {"--theta-advancing", "200", "[0, 180]"});
+  expect_bad_input("surface-energy --method equation-of-state --theta-advancing 0",
+                   {"--theta-advancing", "0", "(0, 180)"});
   expect_bad_input("surface-energy --method components --liquid water --theta-advancing 60", {"--liquid2", "required"});
   expect_bad_input("surface-energy --method components --liquid water --theta-advancing 60 --liquid2 oil --theta2 40 "
                    "--liquid3 formamide --theta3 30",

@@ -7,8 +7,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,8 +52,9 @@ std::string physics_of(const std::string& path) {
 } // namespace
 
 TEST_F(SweepCli, KilledSweepResumesToIdenticalResults) {
-  ASSERT_EQ(run_tool("sweep --config " + file("config.json") + " --results " + file("whole.csv") + " --quiet").status, 0);
-  EXPECT_EQ(lines_of(file("whole.csv")), 121u);  // header + 10 × 3 × 2 × 2 tasks
+  ASSERT_EQ(run_tool("sweep --config " + file("config.json") + " --results " + file("whole.csv") + " --quiet").status,
+            0);
+  EXPECT_EQ(lines_of(file("whole.csv")), 121u); // header + 10 × 3 × 2 × 2 tasks
   // Start the same sweep, SIGKILL it once it has written a few rows, then resume.
   const std::string cmd = std::string(FRICTION_LAW_EXE) + " sweep --threads 1 --quiet --config " + file("config.json") +
                           " --results " + file("killed.csv") + " >/dev/null 2>&1 & echo $!";
@@ -61,12 +62,14 @@ TEST_F(SweepCli, KilledSweepResumesToIdenticalResults) {
   int pid = 0;
   ASSERT_EQ(std::fscanf(p, "%d", &pid), 1);
   pclose(p);
-  for (int i = 0; i < 20000 && lines_of(file("killed.csv")) < 6; ++i) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  for (int i = 0; i < 20000 && lines_of(file("killed.csv")) < 6; ++i)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
   ::kill(pid, SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const std::size_t before = lines_of(file("killed.csv"));
   EXPECT_GE(before, 6u);
-  const ToolResult resumed = run_tool("sweep --json --quiet --config " + file("config.json") + " --results " + file("killed.csv"));
+  const ToolResult resumed =
+      run_tool("sweep --json --quiet --config " + file("config.json") + " --results " + file("killed.csv"));
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   const auto j = nlohmann::json::parse(resumed.out);
   EXPECT_GE(j["already_done"].get<double>(), 5.0);
@@ -81,9 +84,9 @@ TEST_F(SweepCli, FitReportsThePowerLawsAndTheThesisForms) {
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"F_s_a_p", "F_s_b_Ra", "F_s_c_E", "delta_l_a_p", "tau_s_C", "F_s_pE_c_E"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_GT(j["F_s_a_p"].get<double>(), 0.0);   // more pressure, more friction force
-  EXPECT_LT(j["F_s_b_Ra"].get<double>(), 0.0);  // rougher, less (Fig. 7.1)
-  EXPECT_LT(j["F_s_c_E"].get<double>(), 0.0);   // stiffer, less (Fig. 7.3)
+  EXPECT_GT(j["F_s_a_p"].get<double>(), 0.0);  // more pressure, more friction force
+  EXPECT_LT(j["F_s_b_Ra"].get<double>(), 0.0); // rougher, less (Fig. 7.1)
+  EXPECT_LT(j["F_s_c_E"].get<double>(), 0.0);  // stiffer, less (Fig. 7.3)
   EXPECT_GT(j["F_s_R2"].get<double>(), 0.9);
 }
 
@@ -93,13 +96,14 @@ TEST_F(SweepCli, BadConfigExitsTwoNamingTheKey) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("pressure.max"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file("x.csv")));
-  EXPECT_EQ(run_tool("sweep --results " + file("x.csv")).status, 2);  // no --config
+  EXPECT_EQ(run_tool("sweep --results " + file("x.csv")).status, 2); // no --config
   EXPECT_EQ(run_tool("fit --results " + file("missing.csv")).status, 2);
 }
 
 TEST_F(SweepCli, FitWritesALawFileTheEvaluatorReads) {
   ASSERT_EQ(run_tool("sweep --quiet --config " + file("config.json") + " --results " + file("r.csv")).status, 0);
-  const ToolResult r = run_tool("fit --results " + file("r.csv") + " --json --output " + file("law.json") + " --name mine");
+  const ToolResult r =
+      run_tool("fit --results " + file("r.csv") + " --json --output " + file("law.json") + " --name mine");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto fit = nlohmann::json::parse(r.out);
   const ToolResult e = run_tool("eval --law " + file("law.json") + " --p 1e5 --Ra 6e-7 --E 1.2e7 --json");
@@ -113,14 +117,15 @@ TEST_F(SweepCli, FitWritesALawFileTheEvaluatorReads) {
 }
 
 TEST_F(SweepCli, MpirunSplitsTheGridOverRanks) {
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed (scripts/setup.sh installs openmpi-bin)";
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "mpirun not installed (scripts/setup.sh installs openmpi-bin)";
   const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -n 2 " + std::string(FRICTION_LAW_EXE) +
                           " sweep --quiet --threads 1 --config " + file("config.json") + " --results " + file("m.csv") +
                           " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   ASSERT_TRUE(fs::exists(file("m.csv.rank0")));
   ASSERT_TRUE(fs::exists(file("m.csv.rank1")));
-  EXPECT_EQ(lines_of(file("m.csv.rank0")) + lines_of(file("m.csv.rank1")), 122u);  // two headers + 120 tasks
+  EXPECT_EQ(lines_of(file("m.csv.rank0")) + lines_of(file("m.csv.rank1")), 122u); // two headers + 120 tasks
   ASSERT_EQ(run_tool("sweep --quiet --config " + file("config.json") + " --results " + file("one.csv")).status, 0);
   // fit reads the rank files together: the same laws as the single-process sweep.
   const auto split = nlohmann::json::parse(run_tool("fit --json --results " + file("m.csv")).out);

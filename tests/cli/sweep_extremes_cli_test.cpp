@@ -32,7 +32,8 @@ protected:
     return s.str();
   }
   ToolResult sweep(const std::string& config, const std::string& results, const std::string& prefix = "") const {
-    return run_tool_with_prefix(prefix, "sweep --quiet --threads 1 --config " + file(config) + " --results " + file(results));
+    return run_tool_with_prefix(prefix,
+                                "sweep --quiet --threads 1 --config " + file(config) + " --results " + file(results));
   }
   static ToolResult run_tool_with_prefix(const std::string& prefix, const std::string& args) {
     if (prefix.empty()) return run_tool(args);
@@ -40,7 +41,8 @@ protected:
     char err_template[] = "/tmp/friction-law-stderr-XXXXXX";
     const int fd = mkstemp(err_template);
     if (fd >= 0) close(fd);
-    const std::string cmd = "bash -c '" + prefix + "; exec " + std::string(FRICTION_LAW_EXE) + " " + args + "' 2>" + err_template;
+    const std::string cmd =
+        "bash -c '" + prefix + "; exec " + std::string(FRICTION_LAW_EXE) + " " + args + "' 2>" + err_template;
     const int raw = std::system(cmd.c_str());
     std::ifstream in(err_template);
     std::ostringstream err;
@@ -54,7 +56,7 @@ bool only_whole_rows(const std::string& text) {
   std::istringstream in(text);
   std::string header;
   std::getline(in, header);
-  const auto columns = std::count(header.begin(), header.end(), ',');  // a whole row has the header's columns
+  const auto columns = std::count(header.begin(), header.end(), ','); // a whole row has the header's columns
   for (std::string line; std::getline(in, line);)
     if (std::count(line.begin(), line.end(), ',') != columns) return false;
   return text.empty() || text.back() == '\n';
@@ -77,7 +79,7 @@ TEST_F(SweepExtremes, DamagedRowInTheMiddleExitsTwoNamingTheLineAndKeepsTheFile)
 TEST_F(SweepExtremes, TornLastRowIsDroppedAndTheSweepResumes) {
   ASSERT_EQ(sweep("config.json", "whole.csv").status, 0);
   const std::string whole = read("whole.csv");
-  write("cut.csv", whole.substr(0, whole.size() - 20));  // the last row loses its end and newline
+  write("cut.csv", whole.substr(0, whole.size() - 20)); // the last row loses its end and newline
   ASSERT_EQ(sweep("config.json", "cut.csv").status, 0);
   const std::string resumed = read("cut.csv");
   EXPECT_TRUE(only_whole_rows(resumed));

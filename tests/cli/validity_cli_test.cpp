@@ -40,16 +40,19 @@ TEST_F(ValidityCli, FitRefusesInvalidRowsUnlessTold) {
   EXPECT_NE(refused.err.find("4 of 10 sweep rows"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("--drop-invalid"), std::string::npos) << refused.err;
 
-  const ToolResult dropped = run_tool("fit --results " + file("r.csv") + " --json --drop-invalid --output " + file("law.json"));
+  const ToolResult dropped =
+      run_tool("fit --results " + file("r.csv") + " --json --drop-invalid --output " + file("law.json"));
   ASSERT_EQ(dropped.status, 0) << dropped.err;
   const auto d = nlohmann::json::parse(dropped.out);
-  EXPECT_EQ(d["tau_s"]["points"], 8);    // p_n up to 1e6
-  EXPECT_EQ(d["delta_l"]["points"], 6);  // p_n up to 1e5
-  EXPECT_NEAR(d["tau_s"]["a_p"].get<double>(), 0.7, 1e-6);  // the file holds 6 digits
+  EXPECT_EQ(d["tau_s"]["points"], 8);                      // p_n up to 1e6
+  EXPECT_EQ(d["delta_l"]["points"], 6);                    // p_n up to 1e5
+  EXPECT_NEAR(d["tau_s"]["a_p"].get<double>(), 0.7, 1e-6); // the file holds 6 digits
   EXPECT_EQ(d["valid_rows"], 6);
   // The law's validity box spans the rows valid for both quantities: eval at 1e6 Pa is outside.
-  const auto inside = nlohmann::json::parse(run_tool("eval --law " + file("law.json") + " --p 1e5 --Ra 0.5e-6 --E 13.5e6 --json").out);
-  const auto outside = nlohmann::json::parse(run_tool("eval --law " + file("law.json") + " --p 1e6 --Ra 0.5e-6 --E 13.5e6 --json").out);
+  const auto inside =
+      nlohmann::json::parse(run_tool("eval --law " + file("law.json") + " --p 1e5 --Ra 0.5e-6 --E 13.5e6 --json").out);
+  const auto outside =
+      nlohmann::json::parse(run_tool("eval --law " + file("law.json") + " --p 1e6 --Ra 0.5e-6 --E 13.5e6 --json").out);
   EXPECT_TRUE(inside["in_range"].get<bool>());
   EXPECT_FALSE(outside["in_range"].get<bool>());
 
@@ -62,13 +65,15 @@ TEST_F(ValidityCli, FitRefusesInvalidRowsUnlessTold) {
 // Every model on a periodic map at E = 13.5 MPa: finite F_s, μ_s, δ_l and a validity field from
 // 1e3 to 1e8 Pa; the deterministic and statistical models say where they have left it.
 TEST_F(ValidityCli, ContactReportsValidityForEveryModelAndPressure) {
-  ASSERT_EQ(run_tool("surface generate --nx 64 --dx 1e-6 --Rq 0.75e-6 --beta-x 4e-6 --seed 3 --output " + file("s.gsf")).status, 0);
+  ASSERT_EQ(run_tool("surface generate --nx 64 --dx 1e-6 --Rq 0.75e-6 --beta-x 4e-6 --seed 3 --output " + file("s.gsf"))
+                .status,
+            0);
   for (const char* model : {"statistical", "deterministic", "bem"}) {
     bool left = false;
     for (double p : {1e3, 1e5, 1e7, 1e8}) {
-      const ToolResult r = run_tool(std::string("contact --model ") + model + " --surface " + file("s.gsf") +
-                                    " --periodic --E-star 18e6 --curve-points 0 --json --nominal-pressure " +
-                                    std::to_string(p));
+      const ToolResult r =
+          run_tool(std::string("contact --model ") + model + " --surface " + file("s.gsf") +
+                   " --periodic --E-star 18e6 --curve-points 0 --json --nominal-pressure " + std::to_string(p));
       ASSERT_EQ(r.status, 0) << model << " " << p << ": " << r.err;
       const auto j = nlohmann::json::parse(r.out);
       for (const char* key : {"F_s", "mu_s", "delta_l"}) EXPECT_TRUE(std::isfinite(j[key].get<double>())) << key;

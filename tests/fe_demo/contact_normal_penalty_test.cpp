@@ -11,8 +11,8 @@ namespace fc = fe_demo::contact;
 namespace {
 
 using D = fc::Dual<1>;
-constexpr double epsilon = 5e12;  // [Pa/m], the strip-bending penalty
-constexpr double s = 2e-6;        // [m]
+constexpr double epsilon = 5e12; // [Pa/m], the strip-bending penalty
+constexpr double s = 2e-6;       // [m]
 const fc::NormalPenalty plain{epsilon, 0.0};
 const fc::NormalPenalty smoothed{epsilon, s};
 
@@ -21,12 +21,12 @@ D pressure_at(double gap, const fc::NormalPenalty& law) { return fc::normal_pres
 TEST(FeNormalPenalty, PlainPenaltyIsLinearAlsoWhenHeldClosedAtAPositiveGap) {
   EXPECT_DOUBLE_EQ(fc::normal_pressure(-4e-6, plain), 2e7);
   EXPECT_DOUBLE_EQ(pressure_at(-4e-6, plain).grad[0], -epsilon);
-  EXPECT_DOUBLE_EQ(fc::normal_pressure(1e-7, plain), -5e5);  // tensile
+  EXPECT_DOUBLE_EQ(fc::normal_pressure(1e-7, plain), -5e5); // tensile
   EXPECT_EQ(fc::normal_pressure(0.0, plain), 0.0);
 }
 
 TEST(FeNormalPenalty, SmoothedPenaltyIsC1WhereThePointCloses) {
-  const double tiny = 1e-15;  // [m]: p may change by about epsilon tiny across it
+  const double tiny = 1e-15; // [m]: p may change by about epsilon tiny across it
   const D below = pressure_at(-s - tiny, smoothed), above = pressure_at(-s + tiny, smoothed);
   EXPECT_NEAR(below.value, above.value, 4 * epsilon * tiny) << "p continuous at g = -s";
   EXPECT_NEAR(below.grad[0], above.grad[0], 1e-6 * epsilon) << "dp/dg continuous at g = -s";
@@ -36,10 +36,10 @@ TEST(FeNormalPenalty, SmoothedPenaltyIsC1WhereThePointCloses) {
   EXPECT_NEAR(closing.value, 0.0, 4 * epsilon * tiny);
   EXPECT_NEAR(closing.grad[0], 0.0, 1e-6 * epsilon);
   EXPECT_EQ(pressure_at(0.0, smoothed).value, 0.0);
-  EXPECT_EQ(pressure_at(0.0, smoothed).grad[0], 0.0);                // no stiffness jump on closing
+  EXPECT_EQ(pressure_at(0.0, smoothed).grad[0], 0.0); // no stiffness jump on closing
   EXPECT_DOUBLE_EQ(pressure_at(-s, smoothed).value, 0.5 * epsilon * s);
   EXPECT_DOUBLE_EQ(pressure_at(-s, smoothed).grad[0], -epsilon);
-  EXPECT_DOUBLE_EQ(pressure_at(-0.5 * s, smoothed).value, epsilon * s / 8.0);  // the quadratic
+  EXPECT_DOUBLE_EQ(pressure_at(-0.5 * s, smoothed).value, epsilon * s / 8.0); // the quadratic
 }
 
 TEST(FeNormalPenalty, SmoothedPenaltyIsThePlainOneShiftedByHalfTheSmoothingWhenDeep) {
@@ -52,10 +52,10 @@ TEST(FeNormalPenalty, SmoothedPenaltyIsThePlainOneShiftedByHalfTheSmoothingWhenD
 TEST(FeNormalPenalty, SmoothedPressureIsCompressiveMonotoneAndBelowThePlainOne) {
   double previous = 0.0;
   for (int i = 1; i <= 400; ++i) {
-    const double gap = -i * 1e-8;  // 0 to 4 um of penetration, through the quadratic and beyond
+    const double gap = -i * 1e-8; // 0 to 4 um of penetration, through the quadratic and beyond
     const double p = fc::normal_pressure(gap, smoothed);
     EXPECT_GT(p, previous) << "g = " << gap;
-    const double slack = 1e-9 * fc::normal_pressure(gap, plain);  // rounding
+    const double slack = 1e-9 * fc::normal_pressure(gap, plain); // rounding
     EXPECT_LE(p, fc::normal_pressure(gap, plain) + slack) << "g = " << gap;
     EXPECT_GE(p, fc::normal_pressure(gap, plain) - 0.5 * epsilon * s - slack) << "g = " << gap;
     previous = p;

@@ -16,8 +16,8 @@ using namespace contact_test;
 
 namespace {
 
-constexpr double weight = 2e-4;  // [m]: a 0.4 mm face, Gauss weight 1/2
-constexpr double penalty = 1e9;  // [Pa/m]: p = 1e5 Pa at 0.1 mm penetration
+constexpr double weight = 2e-4; // [m]: a 0.4 mm face, Gauss weight 1/2
+constexpr double penalty = 1e9; // [Pa/m]: p = 1e5 Pa at 0.1 mm penetration
 
 fc::RigidContactInput input_at(const Eigen::Vector2d& x, const Eigen::Vector2d& x_start,
                                const Eigen::Vector2d& rigid_increment = Eigen::Vector2d::Zero()) {
@@ -57,7 +57,9 @@ fc::RigidContactInput flank_point(double slip) {
   return input_at(x, x - slip * t - stroke, stroke);
 }
 
-int branch_of(const fc::RigidContactResult& r) { return r.trial.slip.sliding ? FRICTION_LAW_BRANCH_SLIP : FRICTION_LAW_BRANCH_STICK; }
+int branch_of(const fc::RigidContactResult& r) {
+  return r.trial.slip.sliding ? FRICTION_LAW_BRANCH_SLIP : FRICTION_LAW_BRANCH_STICK;
+}
 
 TEST(FeContactRigid, FrictionlessPlaneIsThePenaltySpring) {
   const fc::PlaneSurface die{0.001};
@@ -117,7 +119,8 @@ TEST(FeContactRigid, FrictionOpposesTheSlipAndDissipates) {
   const double d = 1e-4, slide = 2e-5;
   // The body point moves +x over a fixed plane ...
   const Eigen::Vector2d x{0.01, -d};
-  const fc::RigidContactResult moving = fc::rigid_contact_point(die, input_at(x, x - Eigen::Vector2d{slide, 0.0}), f, {});
+  const fc::RigidContactResult moving =
+      fc::rigid_contact_point(die, input_at(x, x - Eigen::Vector2d{slide, 0.0}), f, {});
   EXPECT_NEAR(moving.slip_increment, slide, 1e-18);
   EXPECT_LT(moving.force.x(), 0.0);
   EXPECT_NEAR(-moving.force.x(), 0.3 * moving.force.y(), 1e-12 * moving.force.y());
@@ -204,13 +207,15 @@ TEST(FeContactRigid, TangentIsExactPowerLaw) {
   fc::ContactPointState committed;
   committed.active = true;
   committed.slip.elastic_slip[0] = -0.2 * delta_l;
-  for (const auto& [name, in] : {std::pair{"nose", nose_point(0.6 * delta_l)}, std::pair{"flank", flank_point(0.6 * delta_l)}}) {
+  for (const auto& [name, in] :
+       {std::pair{"nose", nose_point(0.6 * delta_l)}, std::pair{"flank", flank_point(0.6 * delta_l)}}) {
     const fc::RigidContactResult st = fc::rigid_contact_point(punch, in, f, committed);
     ASSERT_EQ(branch_of(st), FRICTION_LAW_BRANCH_STICK) << name;
     ASSERT_NE(st.traction, 0.0);
     expect_exact_tangent(punch, in, f, committed, 1e-10, std::string(name) + " stick");
   }
-  for (const auto& [name, in] : {std::pair{"nose", nose_point(5 * delta_l)}, std::pair{"flank", flank_point(-5 * delta_l)}}) {
+  for (const auto& [name, in] :
+       {std::pair{"nose", nose_point(5 * delta_l)}, std::pair{"flank", flank_point(-5 * delta_l)}}) {
     const fc::RigidContactResult sl = fc::rigid_contact_point(punch, in, f, committed);
     ASSERT_EQ(branch_of(sl), FRICTION_LAW_BRANCH_SLIP) << name;
     expect_exact_tangent(punch, in, f, committed, 1e-9, std::string(name) + " slip");
@@ -227,7 +232,8 @@ TEST(FeContactRigid, SmoothedPenaltyGivesTheQuadraticPressureAndAnExactTangent) 
   in.normal.smoothing = s;
   fc::ContactPointState committed;
   committed.active = true;
-  const fc::RigidContactResult r = fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, settings_for(law.get()), committed);
+  const fc::RigidContactResult r =
+      fc::rigid_contact_point(fc::PlaneSurface{0.0}, in, settings_for(law.get()), committed);
   ASSERT_TRUE(r.active);
   EXPECT_NEAR(r.pressure, penalty * d * d / (2 * s), 1e-9 * penalty * d);
   EXPECT_NEAR(r.dforce_dx(1, 1), -weight * penalty * d / s, 1e-9 * weight * penalty);
@@ -265,7 +271,7 @@ TEST(FeContactRigid, HeldClosedPointPullsWithThePenaltyAndNoFriction) {
   ASSERT_TRUE(r.active);
   EXPECT_DOUBLE_EQ(r.pressure, -penalty * g);
   EXPECT_EQ(r.traction, 0.0);
-  EXPECT_DOUBLE_EQ(r.force.y(), -weight * penalty * g);  // pulls the body back onto the die
+  EXPECT_DOUBLE_EQ(r.force.y(), -weight * penalty * g); // pulls the body back onto the die
   EXPECT_EQ(r.force.x(), 0.0);
   EXPECT_DOUBLE_EQ(r.dforce_dx(1, 1), -weight * penalty);
   EXPECT_EQ(r.mu, 0.0);
@@ -279,7 +285,7 @@ TEST(FeContactRigid, HeldOpenPointCarriesNothingWhenPenetrating) {
   in.activity = fc::Activity::held_open;
   const fc::RigidContactResult r = fc::rigid_contact_point(die, in, settings_for(law.get()), {});
   EXPECT_FALSE(r.active);
-  EXPECT_DOUBLE_EQ(r.gap, -5e-6);  // the gap is still measured: the solver checks the held state with it
+  EXPECT_DOUBLE_EQ(r.gap, -5e-6); // the gap is still measured: the solver checks the held state with it
   EXPECT_EQ(r.force.norm(), 0.0);
   EXPECT_EQ(r.dforce_dx.norm(), 0.0);
 }

@@ -22,9 +22,9 @@ using Eigen::Vector2d;
 
 namespace {
 
-constexpr double weight = 2e-4;  // [m]
-constexpr double penalty = 1e9;  // [Pa/m]
-constexpr double offset = 0.05;  // S at the master segment's start [m]
+constexpr double weight = 2e-4;                             // [m]
+constexpr double penalty = 1e9;                             // [Pa/m]
+constexpr double offset = 0.05;                             // S at the master segment's start [m]
 constexpr double gauss_1 = 0.5 - 0.5 / std::numbers::sqrt3; // first 2-point Gauss point on [0, 1]
 
 using Dofs = Eigen::Matrix<double, fc::segment_dofs, 1>;
@@ -52,7 +52,7 @@ Eigen::VectorXd force_vector(const fc::SegmentContactResult& r) {
 
 fc::SegmentContactInput make_input(const fc::NodeTriple& slave, double slave_xi, const fc::NodeTriple& master,
                                    const fc::NodeTriple& reference, double xi_guess = 0.5) {
-  return {slave, slave, slave_xi, master, reference, offset, 3, xi_guess, weight, {penalty, 0.0}};  // slave unstretched
+  return {slave, slave, slave_xi, master, reference, offset, 3, xi_guess, weight, {penalty, 0.0}}; // slave unstretched
 }
 
 Vector2d slave_point(const fc::NodeTriple& y, double xi) {
@@ -111,12 +111,14 @@ TEST(FeContactSegment, SmoothedPenaltyGivesTheQuadraticPressureAndAnExactTangent
   in.normal.smoothing = s;
   const fc::LawHandle law = fc::load_law(coulomb_file);
   const double S0 = current_coordinate(in);
-  const fc::SegmentContactResult stick = fc::segment_contact_point(in, settings_for(law.get(), 1e-4), in_contact_at(S0 - 1e-9));
+  const fc::SegmentContactResult stick =
+      fc::segment_contact_point(in, settings_for(law.get(), 1e-4), in_contact_at(S0 - 1e-9));
   ASSERT_TRUE(stick.active);
   EXPECT_NEAR(stick.pressure, penalty * d * d / (2 * s), 1e-6 * penalty * d * d / (2 * s));
   EXPECT_EQ(branch_of(stick), FRICTION_LAW_BRANCH_STICK);
   expect_exact_tangent(in, settings_for(law.get(), 1e-4), in_contact_at(S0 - 1e-9), 1e-10, "smoothed, stick");
-  const fc::SegmentContactResult slip = fc::segment_contact_point(in, settings_for(law.get()), in_contact_at(S0 - 1e-5));
+  const fc::SegmentContactResult slip =
+      fc::segment_contact_point(in, settings_for(law.get()), in_contact_at(S0 - 1e-5));
   EXPECT_EQ(branch_of(slip), FRICTION_LAW_BRANCH_SLIP);
   expect_exact_tangent(in, settings_for(law.get()), in_contact_at(S0 - 1e-5), 1e-10, "smoothed, slip");
 }
@@ -138,7 +140,8 @@ TEST(FeContactSegment, StraightMasterGivesExactGapAndXi) {
   EXPECT_EQ(r.force[1], 0.0);
   EXPECT_EQ(r.force[3], 0.0);
   const double N[3] = {(1 - xi) * (1 - 2 * xi), xi * (2 * xi - 1), 4 * xi * (1 - xi)};
-  for (int b = 0; b < 3; ++b) EXPECT_NEAR(r.force[7 + 2 * b], -N[b] * weight * penalty * d, 1e-12 * weight * penalty * d);
+  for (int b = 0; b < 3; ++b)
+    EXPECT_NEAR(r.force[7 + 2 * b], -N[b] * weight * penalty * d, 1e-12 * weight * penalty * d);
 }
 
 TEST(FeContactSegment, ForcesAreActionAndReaction) {
@@ -267,7 +270,7 @@ TEST(FeContactSegment, HeldClosedPointPullsWithTheExactTangent) {
   EXPECT_EQ(r.traction, 0.0);
   double sum_y = 0.0;
   for (int a = 0; a < 6; ++a) sum_y += r.force[2 * a + 1];
-  EXPECT_NEAR(sum_y, 0.0, 1e-12 * weight * penalty * 1e-6);  // still action and reaction
+  EXPECT_NEAR(sum_y, 0.0, 1e-12 * weight * penalty * 1e-6); // still action and reaction
   expect_exact_tangent(in, settings_for(law.get()), committed, 1e-10, "held closed at g > 0");
 }
 
@@ -393,9 +396,8 @@ TEST(FeContactSearch, SharedNodesEndsAndStackedSegments) {
   EXPECT_EQ(fc::find_master_segment(Vector2d{0.036, 0.0}, chain).index, -1);
   EXPECT_EQ(fc::find_master_segment(Vector2d{0.01, 0.0}, {}).index, -1);
   // Two faces over the same span: the nearer one wins.
-  const std::vector<fc::NodeTriple> stacked{
-      {Vector2d{0, 0}, Vector2d{0.01, 0}, Vector2d{0.005, 0}},
-      {Vector2d{0, 5e-3}, Vector2d{0.01, 5e-3}, Vector2d{0.005, 5e-3}}};
+  const std::vector<fc::NodeTriple> stacked{{Vector2d{0, 0}, Vector2d{0.01, 0}, Vector2d{0.005, 0}},
+                                            {Vector2d{0, 5e-3}, Vector2d{0.01, 5e-3}, Vector2d{0.005, 5e-3}}};
   const fc::MasterSegmentHit upper = fc::find_master_segment(Vector2d{0.004, 4e-3}, stacked);
   EXPECT_EQ(upper.index, 1);
   EXPECT_NEAR(upper.gap, -1e-3, 1e-15);

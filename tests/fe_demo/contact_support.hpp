@@ -31,8 +31,7 @@ inline friction_law_evaluation evaluate(const friction_law_law* law, double p) {
 }
 
 // Central differences of f: R^n -> R^m at x, step h in every coordinate.
-template <class F>
-Eigen::MatrixXd central_jacobian(const F& f, const Eigen::VectorXd& x, double h) {
+template <class F> Eigen::MatrixXd central_jacobian(const F& f, const Eigen::VectorXd& x, double h) {
   const Eigen::VectorXd f0 = f(x);
   Eigen::MatrixXd J(f0.size(), x.size());
   for (int j = 0; j < x.size(); ++j) {

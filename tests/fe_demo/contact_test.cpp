@@ -111,8 +111,7 @@ using V2 = Vec2<D2>;
 V2 dual_point(double x, double y) { return {D2::variable(x, 0), D2::variable(y, 1)}; }
 
 // A signed distance has |grad g| = 1 and grad g = n; the tangent is n turned clockwise.
-template <class Surface>
-void expect_distance_function(const Surface& s, double x, double y) {
+template <class Surface> void expect_distance_function(const Surface& s, double x, double y) {
   const fc::SurfacePoint<D2> p = fc::closest_point(s, dual_point(x, y));
   EXPECT_NEAR(p.gap.grad[0], p.normal.x.value, 1e-12);
   EXPECT_NEAR(p.gap.grad[1], p.normal.y.value, 1e-12);
@@ -273,7 +272,7 @@ TEST(FeContactFriction, CoulombGrossSlip) {
     const fc::FrictionResponse r = fc::update_friction(s, p, -2e-6, friction_law_slip_state{});
     EXPECT_NEAR(std::abs(r.traction) / p, 0.3, 0.3 * 1e-12);
     EXPECT_NEAR(r.dtraction_dpressure, -0.3, 1e-15); // d(mu p sign)/dp
-    EXPECT_EQ(r.dtraction_dslip, 0.0);              // 1D radial return: flat
+    EXPECT_EQ(r.dtraction_dslip, 0.0);               // 1D radial return: flat
     EXPECT_DOUBLE_EQ(r.mu, 0.3);
   }
 }

@@ -45,9 +45,10 @@ inline std::string read_text(const std::string& path) {
 
 // A fresh scratch directory for one test.
 inline std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("static-friction-" + name + "-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("static-friction-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
 
-}  // namespace fe_demo_run
+} // namespace fe_demo_run

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <functional>
 #include <string>
-#include <utility>
 #include <unsupported/Eigen/MatrixFunctions>
+#include <utility>
 
 namespace fm = fe_demo::materials;
 using fm::Matrix3;
@@ -21,8 +21,7 @@ using fm::Tangent;
 namespace {
 
 // Central differences of P(F), h relative to |F|.
-Tangent numerical_tangent(const std::function<Matrix3(const Matrix3&)>& P, const Matrix3& F,
-                          double h = 1e-6) {
+Tangent numerical_tangent(const std::function<Matrix3(const Matrix3&)>& P, const Matrix3& F, double h = 1e-6) {
   Tangent t;
   for (int k = 0; k < 3; ++k)
     for (int l = 0; l < 3; ++l) {
@@ -35,9 +34,7 @@ Tangent numerical_tangent(const std::function<Matrix3(const Matrix3&)>& P, const
   return t;
 }
 
-double relative_difference(const Tangent& a, const Tangent& b) {
-  return (a - b).norm() / b.norm();
-}
+double relative_difference(const Tangent& a, const Tangent& b) { return (a - b).norm() / b.norm(); }
 
 Matrix3 rotation(double angle, const Eigen::Vector3d& axis) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
@@ -59,9 +56,7 @@ Matrix3 plane_strain_F(double scale) {
 }
 
 // Pure shear in the plane (isochoric, F33 = 1): F = diag(e^s, e^-s, 1).
-Matrix3 pure_shear(double s) {
-  return Eigen::Vector3d(std::exp(s), std::exp(-s), 1.0).asDiagonal();
-}
+Matrix3 pure_shear(double s) { return Eigen::Vector3d(std::exp(s), std::exp(-s), 1.0).asDiagonal(); }
 
 // Closed form of the J2 model in pure shear with log strain s: tau = diag(t, -t, 0) with
 // t = sigma_y(eps_p)/sqrt(3) and eps_p = (2/sqrt(3)) (s - t / (2G)) once yielded. Solved by
@@ -104,8 +99,7 @@ TEST(FeMaterialHardening, CurveIsTheVoceLaw) {
   const fm::VoceHardening h{270e6, 200e6, 10.0};
   for (double e : {0.0, 0.01, 0.1, 1.0}) {
     EXPECT_NEAR(h.flow_stress(e), 270e6 + 200e6 * (1.0 - std::exp(-10.0 * e)), 1e-3);
-    EXPECT_NEAR(h.slope(e), (h.flow_stress(e + 1e-7) - h.flow_stress(e - 1e-7)) / 2e-7,
-                1e-6 * h.slope(0.0) + 1e2);
+    EXPECT_NEAR(h.slope(e), (h.flow_stress(e + 1e-7) - h.flow_stress(e - 1e-7)) / 2e-7, 1e-6 * h.slope(0.0) + 1e2);
   }
 }
 
@@ -126,8 +120,7 @@ TEST(FeMaterialJ2, ElasticRangeIsHencky) {
   const fm::J2Response r = fm::update(p, fm::J2State{}, F);
   ASSERT_FALSE(r.plastic);
   EXPECT_LT((r.kirchhoff - hencky_kirchhoff(p, F)).norm(), 1e-9 * r.kirchhoff.norm());
-  EXPECT_LT((r.first_piola - r.kirchhoff * F.inverse().transpose()).norm(),
-            1e-12 * r.kirchhoff.norm());
+  EXPECT_LT((r.first_piola - r.kirchhoff * F.inverse().transpose()).norm(), 1e-12 * r.kirchhoff.norm());
   EXPECT_EQ(r.trial.accumulated_plastic_strain, 0.0);
 }
 
@@ -147,8 +140,8 @@ TEST(FeMaterialJ2, PureShearMatchesClosedFormAlongTheHardeningCurve) {
     if (r.plastic) {
       // Plane-strain yield: tau11 - tau22 = 2 sigma_y(eps_p) / sqrt(3).
       const double eps_p = state.accumulated_plastic_strain;
-      EXPECT_NEAR(r.kirchhoff(0, 0) - r.kirchhoff(1, 1),
-                  2.0 * p.hardening.flow_stress(eps_p) / std::sqrt(3.0), 1e-9 * t);
+      EXPECT_NEAR(r.kirchhoff(0, 0) - r.kirchhoff(1, 1), 2.0 * p.hardening.flow_stress(eps_p) / std::sqrt(3.0),
+                  1e-9 * t);
     }
   }
   EXPECT_GT(state.accumulated_plastic_strain, 0.3);
@@ -192,8 +185,7 @@ TEST(FeMaterialJ2, UniaxialStressFollowsTheHardeningCurve) {
     if (r.plastic) {
       EXPECT_NEAR(r.kirchhoff(0, 0), p.hardening.flow_stress(state.accumulated_plastic_strain),
                   1e-8 * r.kirchhoff(0, 0));
-      EXPECT_NEAR(eps, state.accumulated_plastic_strain + r.kirchhoff(0, 0) / p.youngs_modulus,
-                  1e-9);
+      EXPECT_NEAR(eps, state.accumulated_plastic_strain + r.kirchhoff(0, 0) / p.youngs_modulus, 1e-9);
     }
   }
 }
@@ -204,8 +196,7 @@ TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesElastic) {
   const fm::J2State committed;
   ASSERT_FALSE(fm::update(p, committed, F).plastic);
   auto P = [&](const Matrix3& G) { return fm::update(p, committed, G).first_piola; };
-  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)),
-            1e-5);
+  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)), 1e-5);
 }
 
 TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesPlastic) {
@@ -217,8 +208,7 @@ TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesPlastic) {
   F(0, 1) += 0.03;
   ASSERT_TRUE(fm::update(p, committed, F).plastic);
   auto P = [&](const Matrix3& G) { return fm::update(p, committed, G).first_piola; };
-  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)),
-            1e-5);
+  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)), 1e-5);
 }
 
 TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesFully3D) {
@@ -230,8 +220,7 @@ TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesFully3D) {
   F(1, 1) -= 0.02;
   ASSERT_TRUE(fm::update(p, committed, F).plastic);
   auto P = [&](const Matrix3& G) { return fm::update(p, committed, G).first_piola; };
-  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)),
-            1e-5);
+  EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)), 1e-5);
 }
 
 TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesAtRepeatedEigenvalues) {
@@ -242,12 +231,10 @@ TEST(FeMaterialJ2, TangentMatchesFiniteDifferencesAtRepeatedEigenvalues) {
   const fm::J2State sheared = fm::update(p, fm::J2State{}, pure_shear(0.05)).trial;
   const Matrix3 F_shear = pure_shear(0.06);
   const Matrix3 F_biaxial = Eigen::Vector3d(1.01, 1.01, 1.0).asDiagonal();
-  for (const auto& [committed, F] :
-       {std::pair{sheared, F_shear}, std::pair{fm::J2State{}, F_biaxial}}) {
+  for (const auto& [committed, F] : {std::pair{sheared, F_shear}, std::pair{fm::J2State{}, F_biaxial}}) {
     ASSERT_TRUE(fm::update(p, committed, F).plastic);
     auto P = [&](const Matrix3& G) { return fm::update(p, committed, G).first_piola; };
-    EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)),
-              1e-5);
+    EXPECT_LT(relative_difference(fm::update(p, committed, F).tangent, numerical_tangent(P, F)), 1e-5);
   }
 }
 
@@ -268,8 +255,7 @@ TEST(FeMaterialJ2, TangentAtTheUndeformedStateIsLinearElasticity) {
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k)
         for (int l = 0; l < 3; ++l) {
-          const double expected = lambda * (i == j) * (k == l) +
-                                  G * ((i == k) * (j == l) + (i == l) * (j == k));
+          const double expected = lambda * (i == j) * (k == l) + G * ((i == k) * (j == l) + (i == l) * (j == k));
           EXPECT_NEAR(t(3 * i + j, 3 * k + l), expected, 1e-6 * G);
         }
 }
@@ -309,8 +295,7 @@ TEST(FeMaterialJ2, PerfectPlasticitySaturatesAtTheShearYieldStress) {
   EXPECT_NEAR(r.kirchhoff(0, 0) - r.kirchhoff(1, 1), 2.0 * 270e6 / std::sqrt(3.0), 1e-3);
   auto P = [&](const Matrix3& G) { return fm::update(p, fm::J2State{}, G).first_piola; };
   const Matrix3 F = plane_strain_F(0.05);
-  EXPECT_LT(relative_difference(fm::update(p, fm::J2State{}, F).tangent, numerical_tangent(P, F)),
-            1e-5);
+  EXPECT_LT(relative_difference(fm::update(p, fm::J2State{}, F).tangent, numerical_tangent(P, F)), 1e-5);
 }
 
 TEST(FeMaterialJ2, RejectsACorruptedCommittedState) {
@@ -362,8 +347,8 @@ TEST(FeMaterialNeoHookean, PlaneStrainEnergyHasThePlusOneTerm) {
   Eigen::Matrix2d f;
   f << 1.2, 0.3, -0.1, 0.9;
   const double lnJ = std::log(f.determinant());
-  const double expected = 0.5 * p.shear_modulus * ((f.transpose() * f).trace() + 1.0 - 3.0) -
-                          p.shear_modulus * lnJ + 0.5 * p.lame_lambda * lnJ * lnJ;
+  const double expected = 0.5 * p.shear_modulus * ((f.transpose() * f).trace() + 1.0 - 3.0) - p.shear_modulus * lnJ +
+                          0.5 * p.lame_lambda * lnJ * lnJ;
   EXPECT_NEAR(fm::strain_energy(p, fm::embed_plane_strain(f)), expected, 1e-9 * expected);
 }
 
@@ -388,8 +373,7 @@ TEST(FeMaterialNeoHookean, TangentMatchesFiniteDifferences) {
     Matrix3 F = plane_strain_F(scale);
     F(2, 0) = 0.1 * scale; // a fully 3D state too
     auto P = [&](const Matrix3& G) { return fm::evaluate(p, G).first_piola; };
-    EXPECT_LT(relative_difference(fm::evaluate(p, F).tangent, numerical_tangent(P, F)), 1e-5)
-        << "scale = " << scale;
+    EXPECT_LT(relative_difference(fm::evaluate(p, F).tangent, numerical_tangent(P, F)), 1e-5) << "scale = " << scale;
   }
 }
 
@@ -405,8 +389,7 @@ TEST(FeMaterialNeoHookean, SmallStrainLimitIsLinearElasticity) {
   const double h = 1e-7;
   const Matrix3 P = fm::evaluate(p, Matrix3::Identity() + h * H).first_piola;
   const Matrix3 eps = 0.5 * h * (H + H.transpose());
-  const Matrix3 sigma =
-      p.lame_lambda * eps.trace() * Matrix3::Identity() + 2.0 * p.shear_modulus * eps;
+  const Matrix3 sigma = p.lame_lambda * eps.trace() * Matrix3::Identity() + 2.0 * p.shear_modulus * eps;
   EXPECT_LT((P - sigma).norm(), 1e-5 * sigma.norm());
   EXPECT_NEAR(p.lame_lambda, 2.0 * 4.52e6 * 0.49 / (1.0 - 0.98), 1e-3);
 }
@@ -449,9 +432,8 @@ TEST(FeMaterialNeoHookean, RejectsBadParameters) {
 // ----- helpers ---------------------------------------------------------------------------
 
 TEST(FeMaterialSpectral, LogDerivativeMatchesFiniteDifferencesWithRepeatedEigenvalues) {
-  for (const Eigen::Vector3d& lambda : {Eigen::Vector3d(1.0, 1.0, 1.0),
-                                       Eigen::Vector3d(1.3, 1.3, 0.7),
-                                       Eigen::Vector3d(2.0, 0.5, 1.1)}) {
+  for (const Eigen::Vector3d& lambda :
+       {Eigen::Vector3d(1.0, 1.0, 1.0), Eigen::Vector3d(1.3, 1.3, 0.7), Eigen::Vector3d(2.0, 0.5, 1.1)}) {
     const Matrix3 Q = rotation(0.4, {1.0, 2.0, 3.0});
     const Matrix3 A = Q * lambda.asDiagonal() * Q.transpose();
     Matrix3 dA;

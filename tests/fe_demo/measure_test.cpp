@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iostream>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -56,8 +56,10 @@ double radius_std(double phi0, double span, int n, double sigma, bool centre_on_
   Eigen::MatrixXd jac(n, k);
   for (int i = 0; i < n; ++i) {
     const double phi = phi0 + span * i / (n - 1);
-    if (centre_on_axis) jac.row(i) << -std::sin(phi), -1.0;
-    else jac.row(i) << -std::cos(phi), -std::sin(phi), -1.0;
+    if (centre_on_axis)
+      jac.row(i) << -std::sin(phi), -1.0;
+    else
+      jac.row(i) << -std::cos(phi), -std::sin(phi), -1.0;
   }
   const Eigen::MatrixXd cov = (jac.transpose() * jac).inverse();
   return sigma * std::sqrt(cov(k - 1, k - 1));
@@ -71,7 +73,7 @@ double radius_tolerance(double radius, double phi0, double span, int n, double s
 const std::vector<double> arc_angles_deg{10, 30, 60, 90, 120, 180};
 const std::vector<double> radii{5e-3, 28.1e-3, 1.0};
 
-}  // namespace
+} // namespace
 
 // ---------------------------------------------------------------- circle fits, exact data
 
@@ -94,8 +96,7 @@ TEST(FeMeasureCircleFit, ExactArcsAreRecoveredToRoundingByTaubinAndByTheGeometri
 
 TEST(FeMeasureCircleFit, ThreePointsGiveTheCircleThroughThem) {
   Points p(2, 3);
-  p << 1.0, 0.0, -1.0,
-       0.0, 1.0, 0.0;
+  p << 1.0, 0.0, -1.0, 0.0, 1.0, 0.0;
   const fm::CircleFit fit = fm::fit_circle(p);
   EXPECT_NEAR(fit.circle.radius, 1.0, 1e-12);
   EXPECT_NEAR(fit.circle.centre.norm(), 0.0, 1e-12);
@@ -103,7 +104,7 @@ TEST(FeMeasureCircleFit, ThreePointsGiveTheCircleThroughThem) {
 }
 
 TEST(FeMeasureCircleFit, FullCircleArcAngleIsNearlyTwoPi) {
-  const Points p = arc_points({0, 0}, 1.0, 0.0, 2 * pi * 35 / 36, 36);  // 36 points, 10° apart
+  const Points p = arc_points({0, 0}, 1.0, 0.0, 2 * pi * 35 / 36, 36); // 36 points, 10° apart
   EXPECT_NEAR(fm::fit_circle(p).arc_angle, 2 * pi * 35 / 36, 1e-9);
 }
 
@@ -112,13 +113,13 @@ TEST(FeMeasureCircleFit, FullCircleArcAngleIsNearlyTwoPi) {
 TEST(FeMeasureCircleFit, NoisyArcsWithinTheToleranceDerivedFromNoiseAndArcLength) {
   const int n = 60;
   for (double r : radii) {
-    const double sigma = 1e-3 * r;  // 28 µm at R = 28.1 mm: far rougher than any FE mid-line
+    const double sigma = 1e-3 * r; // 28 µm at R = 28.1 mm: far rougher than any FE mid-line
     for (double a : arc_angles_deg) {
       const Points p = arc_points({0.1 * r, 0.2 * r}, r, 1.0, a * deg, n, sigma, 42 + static_cast<int>(a));
       const double tol = radius_tolerance(r, 1.0, a * deg, n, sigma, false);
       const fm::CircleFit fit = fm::fit_circle(p);
       EXPECT_NEAR(fit.circle.radius, r, tol) << "R " << r << ", arc " << a << "°, tol/R " << tol / r;
-      EXPECT_NEAR(fit.rms_residual, sigma, 0.3 * sigma);  // the residual estimates the noise
+      EXPECT_NEAR(fit.rms_residual, sigma, 0.3 * sigma); // the residual estimates the noise
       EXPECT_GT(fit.iterations, 0);
     }
   }
@@ -205,8 +206,7 @@ TEST(FeMeasureCircleFit, CentreOnAShiftedAxis) {
 // ---------------------------------------------------------------- degenerate input
 
 namespace {
-template <class F>
-std::string error_of(F&& f) {
+template <class F> std::string error_of(F&& f) {
   try {
     f();
   } catch (const FitError& e) {
@@ -214,7 +214,7 @@ std::string error_of(F&& f) {
   }
   return "(no FitError thrown)";
 }
-}  // namespace
+} // namespace
 
 TEST(FeMeasureCircleFit, FewerThanThreePointsAreRejected) {
   Points two(2, 2);
@@ -246,7 +246,7 @@ namespace {
 Points strip_midline(double r, double wrap, double transition, double flange, double h) {
   std::vector<Eigen::Vector2d> pts;
   Eigen::Vector2d p(0.0, 0.0);
-  double theta = 0.0;  // tangent angle, 0 along +x at the axis
+  double theta = 0.0; // tangent angle, 0 along +x at the axis
   const double arc_length = r * wrap, total = arc_length + transition + flange;
   const int steps_per_node = 50;
   const int nodes = static_cast<int>(std::round(total / h));
@@ -256,8 +256,10 @@ Points strip_midline(double r, double wrap, double transition, double flange, do
       const double ds = h / steps_per_node;
       const double s = (i * steps_per_node + k + 0.5) * ds;
       double kappa = 0.0;
-      if (s < arc_length) kappa = 1.0 / r;
-      else if (s < arc_length + transition) kappa = (1.0 - (s - arc_length) / transition) / r;
+      if (s < arc_length)
+        kappa = 1.0 / r;
+      else if (s < arc_length + transition)
+        kappa = (1.0 - (s - arc_length) / transition) / r;
       // midpoint rule on the tangent angle, exact for the arc and second order elsewhere
       p += ds * Eigen::Vector2d(std::cos(theta + 0.5 * kappa * ds), std::sin(theta + 0.5 * kappa * ds));
       theta += kappa * ds;
@@ -268,10 +270,10 @@ Points strip_midline(double r, double wrap, double transition, double flange, do
   for (std::size_t i = 0; i < pts.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = pts[i];
   return out;
 }
-}  // namespace
+} // namespace
 
 TEST(FeMeasureArcSelection, ArcThenTangentFlangeSelectsExactlyTheArc) {
-  const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120;  // node 120 is the tangent point
+  const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120; // node 120 is the tangent point
   const Points mid = strip_midline(r, wrap, 0.0, 20e-3, h);
   const std::size_t arc_nodes = 120;
   for (int stencil : {1, 2, 4}) {
@@ -289,7 +291,7 @@ TEST(FeMeasureArcSelection, ArcThenTangentFlangeSelectsExactlyTheArc) {
     EXPECT_NEAR(m.fit.circle.radius, r, tol);
     EXPECT_NEAR(m.fit.circle.centre(1), r, tol);
     EXPECT_NEAR(m.fit.arc_angle, wrap, 2 * h / r);
-    EXPECT_NEAR(1.0 / m.arc.median_curvature, r, 1e-6 * r);  // the median sits inside the arc
+    EXPECT_NEAR(1.0 / m.arc.median_curvature, r, 1e-6 * r); // the median sits inside the arc
   }
   fm::BendMeasurementOptions free_centre;
   free_centre.centre_on_axis = false;
@@ -307,9 +309,11 @@ TEST(FeMeasureArcSelection, TransitionZoneIsCutWhereCurvatureLeavesTheTolerance)
     // its midrange), i.e. a distance 2·tol·transition past the tangent point, within a stencil.
     const double expected_end = r * wrap + 2.0 * tol / (1.0 + tol) * transition;
     double s_end = 0.0;
-    for (std::size_t i = 0; i < m.arc.last; ++i) s_end += (mid.col(static_cast<Eigen::Index>(i) + 1) - mid.col(static_cast<Eigen::Index>(i))).norm();
+    for (std::size_t i = 0; i < m.arc.last; ++i)
+      s_end += (mid.col(static_cast<Eigen::Index>(i) + 1) - mid.col(static_cast<Eigen::Index>(i))).norm();
     EXPECT_NEAR(s_end, expected_end, 3 * h) << "tol " << tol;
-    EXPECT_LE(m.arc.max_curvature - m.arc.min_curvature, 2 * tol * std::abs(0.5 * (m.arc.max_curvature + m.arc.min_curvature)) + 1e-12);
+    EXPECT_LE(m.arc.max_curvature - m.arc.min_curvature,
+              2 * tol * std::abs(0.5 * (m.arc.max_curvature + m.arc.min_curvature)) + 1e-12);
     EXPECT_NEAR(m.fit.circle.radius, r, 2.0 * tol * r) << "tol " << tol;
   }
 }
@@ -318,7 +322,7 @@ TEST(FeMeasureArcSelection, TransitionZoneIsCutWhereCurvatureLeavesTheTolerance)
 // selection's own nodes it is the same fit, over the arc's nodes of a wider polyline the exact
 // radius, and a range that is too short or beyond the polyline is refused.
 TEST(FeMeasureArcSelection, GivenArcIsFittedOverExactlyItsNodes) {
-  const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120;  // node 120 is the tangent point
+  const double r = 28.1e-3, wrap = 60 * deg, h = r * wrap / 120; // node 120 is the tangent point
   const Points mid = strip_midline(r, wrap, 5e-3, 15e-3, h);
   const fm::BendMeasurement selected = fm::measure_bend_radius(mid);
   EXPECT_EQ(fm::fit_bend_arc(mid, selected.arc.first, selected.arc.last).circle.radius, selected.fit.circle.radius);
@@ -342,10 +346,10 @@ TEST(FeMeasureSpringback, TheReleasedStripIsFittedOverTheNodesOfTheLoadedArc) {
     for (Eigen::Index i = 0; i < pts.cols(); ++i) m.push_back(pts.col(i));
     return m;
   };
-  const double r_loaded = 19.35e-3, wrap = 80 * deg, h = r_loaded * wrap / 100;  // node 100 ends the arc
+  const double r_loaded = 19.35e-3, wrap = 80 * deg, h = r_loaded * wrap / 100; // node 100 ends the arc
   const double r_released = 25.6e-3;
   fm::Springback sb;
-  EXPECT_EQ(sb.radius(), 0.0);  // nothing measured yet
+  EXPECT_EQ(sb.radius(), 0.0); // nothing measured yet
   sb.measure_loaded(as_midline(strip_midline(r_loaded, wrap, 0.0, 20e-3, h)));
   ASSERT_TRUE(sb.loaded_arc().found);
   EXPECT_NEAR(sb.loaded_arc().radius, r_loaded, 1e-8 * r_loaded);
@@ -367,7 +371,7 @@ TEST(FeMeasureArcSelection, MirroredAndReversedMidlinesGiveTheSameRadius) {
   const Points mid = strip_midline(r, wrap, 5e-3, 15e-3, h);
   const double reference = fm::measure_bend_radius(mid).fit.circle.radius;
   Points mirrored = mid;
-  mirrored.row(1) *= -1.0;  // bent the other way: negative curvature, centre below
+  mirrored.row(1) *= -1.0; // bent the other way: negative curvature, centre below
   const fm::BendMeasurement m = fm::measure_bend_radius(mirrored);
   EXPECT_LT(m.arc.median_curvature, 0.0);
   EXPECT_NEAR(m.fit.circle.radius, reference, 1e-12);
@@ -375,14 +379,16 @@ TEST(FeMeasureArcSelection, MirroredAndReversedMidlinesGiveTheSameRadius) {
   const Points reversed = mid.rowwise().reverse();
   const fm::BendMeasurement back = fm::measure_bend_radius(reversed);
   EXPECT_NEAR(back.fit.circle.radius, reference, 1e-12);
-  EXPECT_EQ(back.arc.last, static_cast<std::size_t>(mid.cols()) - 1);  // the axis end, now last
+  EXPECT_EQ(back.arc.last, static_cast<std::size_t>(mid.cols()) - 1); // the axis end, now last
 }
 
 TEST(FeMeasureArcSelection, StraightOrTooShortPolylinesAreRejected) {
   Points line(2, 50);
   for (int i = 0; i < 50; ++i) line.col(i) = Eigen::Vector2d(1e-3 * i, 0.0);
   EXPECT_NE(error_of([&] { fm::select_constant_curvature_arc(line); }).find("no run"), std::string::npos);
-  EXPECT_NE(error_of([&] { fm::select_constant_curvature_arc(arc_points({0, 0}, 1.0, 0.0, 0.1, 4)); }).find("too few"),
+  EXPECT_NE(error_of([&] {
+              fm::select_constant_curvature_arc(arc_points({0, 0}, 1.0, 0.0, 0.1, 4));
+            }).find("too few"),
             std::string::npos);
   fm::ArcSelectionOptions bad;
   bad.stencil = 0;
@@ -430,7 +436,7 @@ TEST(FeMeasureBending, InverseRoundTripsOverTheWholeValidRange) {
   const double t = fm::alclad_2024_thickness;
   for (double rho : {1e-3, 5e-3, 19e-3, 50e-3, 90e-3}) {
     const double rf = fm::springback_radius(rho, t, m);
-    EXPECT_GT(rf, rho);  // springback always opens the bend
+    EXPECT_GT(rf, rho); // springback always opens the bend
     EXPECT_NEAR(fm::loaded_radius_for_springback(rf, t, m), rho, 1e-12) << rho;
   }
 }
@@ -438,8 +444,8 @@ TEST(FeMeasureBending, InverseRoundTripsOverTheWholeValidRange) {
 TEST(FeMeasureBending, ElasticLimitAndValidityRange) {
   const auto& m = fm::alclad_2024;
   const double t = fm::alclad_2024_thickness;
-  EXPECT_DOUBLE_EQ(fm::springback_ratio(0.0), 1.0);  // fully plastic: no springback
-  EXPECT_DOUBLE_EQ(fm::springback_ratio(0.5), 0.0);  // first yield: springs back flat
+  EXPECT_DOUBLE_EQ(fm::springback_ratio(0.0), 1.0); // fully plastic: no springback
+  EXPECT_DOUBLE_EQ(fm::springback_ratio(0.5), 0.0); // first yield: springs back flat
   EXPECT_DOUBLE_EQ(fm::springback_ratio(0.7), 0.0);
   const double rho_e = fm::elastic_limit_radius(t, m);
   EXPECT_TRUE(std::isinf(fm::springback_radius(rho_e, t, m)));
@@ -462,11 +468,16 @@ TEST(FeMeasureBending, ElasticLimitAndValidityRange) {
 namespace {
 
 struct GeoFile {
-  std::map<int, std::vector<int>> loops;     // Curve Loop(id) = {signed curves}
-  std::map<int, int> surfaces;               // Plane Surface(id) = {loop}
-  std::set<int> curves;                      // Line(id)
-  std::set<int> recombined;                  // Recombine Surface {…}
-  struct Group { int dim; std::string name; int id; std::vector<int> entities; };
+  std::map<int, std::vector<int>> loops; // Curve Loop(id) = {signed curves}
+  std::map<int, int> surfaces;           // Plane Surface(id) = {loop}
+  std::set<int> curves;                  // Line(id)
+  std::set<int> recombined;              // Recombine Surface {…}
+  struct Group {
+    int dim;
+    std::string name;
+    int id;
+    std::vector<int> entities;
+  };
   std::vector<Group> groups;
 };
 
@@ -493,8 +504,10 @@ GeoFile parse_geo(const std::string& path) {
     const std::regex re(pattern);
     for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) f(*it);
   };
-  each(R"(Curve Loop\((\d+)\)\s*=\s*\{([^}]*)\})", [&](const std::smatch& m) { g.loops[std::stoi(m[1])] = int_list(m[2]); });
-  each(R"(Plane Surface\((\d+)\)\s*=\s*\{\s*(\d+)\s*\})", [&](const std::smatch& m) { g.surfaces[std::stoi(m[1])] = std::stoi(m[2]); });
+  each(R"(Curve Loop\((\d+)\)\s*=\s*\{([^}]*)\})",
+       [&](const std::smatch& m) { g.loops[std::stoi(m[1])] = int_list(m[2]); });
+  each(R"(Plane Surface\((\d+)\)\s*=\s*\{\s*(\d+)\s*\})",
+       [&](const std::smatch& m) { g.surfaces[std::stoi(m[1])] = std::stoi(m[2]); });
   each(R"((?:^|\n)\s*Line\((\d+)\)\s*=)", [&](const std::smatch& m) { g.curves.insert(std::stoi(m[1])); });
   each(R"(Recombine Surface\s*\{([^}]*)\})", [&](const std::smatch& m) {
     for (int s : int_list(m[1])) g.recombined.insert(s);
@@ -511,7 +524,7 @@ GeoFile parse_geo(const std::string& path) {
 std::map<std::string, std::pair<int, int>> check_geo(const std::string& file) {
   const GeoFile g = parse_geo(std::string(MESHES_DIR) + "/" + file);
   EXPECT_FALSE(g.surfaces.empty()) << file;
-  std::map<int, int> curve_uses;  // how many loops use each curve: 1 = on the outside of a body
+  std::map<int, int> curve_uses; // how many loops use each curve: 1 = on the outside of a body
   for (const auto& [surface, loop] : g.surfaces) {
     EXPECT_TRUE(g.loops.count(loop)) << file << ": surface " << surface << " has no loop " << loop;
     EXPECT_TRUE(g.recombined.count(surface)) << file << ": surface " << surface << " would be meshed in triangles";
@@ -534,7 +547,8 @@ std::map<std::string, std::pair<int, int>> check_geo(const std::string& file) {
       }
     }
   }
-  for (const auto& [surface, loop] : g.surfaces) EXPECT_TRUE(material_of.count(surface)) << file << ": surface " << surface << " has no material id";
+  for (const auto& [surface, loop] : g.surfaces)
+    EXPECT_TRUE(material_of.count(surface)) << file << ": surface " << surface << " has no material id";
   for (const auto& [curve, uses] : curve_uses) {
     if (uses == 1) {
       EXPECT_TRUE(boundary_of.count(curve)) << file << ": outer curve " << curve << " has no boundary id";
@@ -545,18 +559,22 @@ std::map<std::string, std::pair<int, int>> check_geo(const std::string& file) {
 
 using Ids = std::map<std::string, std::pair<int, int>>;
 
-}  // namespace
+} // namespace
 
 TEST(FeMeasureGeo, StripBendingHasTheDocumentedIds) {
-  const Ids expected{{"strip", {2, 1}},         {"pad", {2, 2}},           {"symmetry", {1, 10}},
-                     {"container_floor", {1, 11}}, {"container_wall", {1, 12}}, {"strip_top", {1, 13}},
-                     {"strip_bottom", {1, 14}},  {"pad_top", {1, 15}},      {"free_edge", {1, 16}}};
+  const Ids expected{
+      {"strip", {2, 1}},           {"pad", {2, 2}},        {"symmetry", {1, 10}},     {"container_floor", {1, 11}},
+      {"container_wall", {1, 12}}, {"strip_top", {1, 13}}, {"strip_bottom", {1, 14}}, {"pad_top", {1, 15}},
+      {"free_edge", {1, 16}}};
   EXPECT_EQ(check_geo("strip_bending.geo"), expected);
 }
 
 TEST(FeMeasureGeo, HertzCylinderHasTheDocumentedIds) {
-  const Ids expected{{"pad", {2, 2}}, {"symmetry", {1, 10}}, {"container_floor", {1, 11}},
-                     {"container_wall", {1, 12}}, {"pad_top", {1, 15}}};
+  const Ids expected{{"pad", {2, 2}},
+                     {"symmetry", {1, 10}},
+                     {"container_floor", {1, 11}},
+                     {"container_wall", {1, 12}},
+                     {"pad_top", {1, 15}}};
   EXPECT_EQ(check_geo("hertz_cylinder.geo"), expected);
 }
 

@@ -35,7 +35,7 @@ TEST(FeScene, DefaultSceneHasTheIssueGeometry) {
   EXPECT_EQ(s.discretisation.degree, 2u);
   EXPECT_TRUE(s.loading.release);
   ASSERT_EQ(s.loading.stages.size(), 1u);
-  EXPECT_LT(s.loading.stages[0].tool_displacement[1], 0.0);  // the punch moves down into the pad
+  EXPECT_LT(s.loading.stages[0].tool_displacement[1], 0.0); // the punch moves down into the pad
   EXPECT_FALSE(s.deformable_contact.friction.law_file.empty());
 }
 
@@ -71,7 +71,8 @@ TEST(FeScene, OverrideChangesTheValue) {
 }
 
 TEST(FeScene, MissingLawFileIsNamed) {
-  const std::string msg = message_of(scenes + "strip_bending.prm", {"Deformable contact/Friction/law=/nonexistent/law.json"});
+  const std::string msg =
+      message_of(scenes + "strip_bending.prm", {"Deformable contact/Friction/law=/nonexistent/law.json"});
   EXPECT_NE(msg.find("/nonexistent/law.json"), std::string::npos) << msg;
 }
 
@@ -87,8 +88,8 @@ TEST(FeScene, ResolvedParametersCarryTheOverrides) {
   const auto j = nlohmann::json::parse(s.parameters_json);
   EXPECT_EQ(j.at("Pad").at("shear modulus"), "5e6");
   EXPECT_EQ(j.at("Tool").at("radius"), "0.03");
-  EXPECT_EQ(j.at("Pad").at("Poisson's ratio"), "0.49");  // from the file
-  EXPECT_EQ(j.at("Rigid contact").at("Friction").at("law"), "none");  // a default
+  EXPECT_EQ(j.at("Pad").at("Poisson's ratio"), "0.49");              // from the file
+  EXPECT_EQ(j.at("Rigid contact").at("Friction").at("law"), "none"); // a default
 }
 
 // The verification scenes (docs/fe-demo-verification.md) parse and set up what their
@@ -96,10 +97,10 @@ TEST(FeScene, ResolvedParametersCarryTheOverrides) {
 TEST(FeScene, VerificationScenesHaveTheirLoadProgrammes) {
   const auto hertz = read_scene(scenes + "hertz.prm");
   EXPECT_EQ(hertz.tool.shape, fe_demo::solver::ToolShape::cylinder);
-  EXPECT_TRUE(hertz.rigid_contact.friction.law_file.empty());  // frictionless
-  EXPECT_EQ(hertz.output.every, 1u);                            // contact tables of every step
+  EXPECT_TRUE(hertz.rigid_contact.friction.law_file.empty()); // frictionless
+  EXPECT_EQ(hertz.output.every, 1u);                          // contact tables of every step
   const auto mindlin = read_scene(scenes + "mindlin.prm");
-  ASSERT_EQ(mindlin.loading.stages.size(), 2u);  // normal, then tangential at the same depth
+  ASSERT_EQ(mindlin.loading.stages.size(), 2u); // normal, then tangential at the same depth
   EXPECT_EQ(mindlin.loading.stages[1].tool_displacement[1], mindlin.loading.stages[0].tool_displacement[1]);
   EXPECT_GT(mindlin.loading.stages[1].tool_displacement[0], 0.0);
   EXPECT_FALSE(mindlin.rigid_contact.friction.law_file.empty());
@@ -109,7 +110,7 @@ TEST(FeScene, VerificationScenesHaveTheirLoadProgrammes) {
   EXPECT_GE(block.loading.stages.size(), 2u);
   const auto stick = read_scene(scenes + "stick.prm");
   EXPECT_TRUE(stick.rigid_contact.friction.limiting_displacement);
-  EXPECT_EQ(stick.pad.poisson_ratio, 0.0);  // no spreading in the press (docs/fe-demo-verification.md §4)
+  EXPECT_EQ(stick.pad.poisson_ratio, 0.0); // no spreading in the press (docs/fe-demo-verification.md §4)
   EXPECT_EQ(stick.output.every, 1u);
 }
 
@@ -153,4 +154,4 @@ TEST(FeScene, PunchNeedsAPositiveRadius) {
   EXPECT_NE(msg.find("Tool/radius"), std::string::npos) << msg;
 }
 
-}  // namespace
+} // namespace

@@ -34,7 +34,8 @@ void fill(dealii::SparseMatrix<double>& A, unsigned n, bool with_corner) {
   if (with_corner) A.set(0, n - 1, 0.5);
 }
 
-double max_residual(const dealii::SparseMatrix<double>& A, const dealii::Vector<double>& x, const dealii::Vector<double>& b) {
+double max_residual(const dealii::SparseMatrix<double>& A, const dealii::Vector<double>& x,
+                    const dealii::Vector<double>& b) {
   dealii::Vector<double> r(b.size());
   A.vmult(r, x);
   r -= b;
@@ -42,7 +43,8 @@ double max_residual(const dealii::SparseMatrix<double>& A, const dealii::Vector<
 }
 
 // Solves A x = b with the solver's last factorisation and returns max |A x - b|.
-double residual_of_solve(const DirectSolver& solver, const dealii::SparseMatrix<double>& A, const dealii::Vector<double>& b) {
+double residual_of_solve(const DirectSolver& solver, const dealii::SparseMatrix<double>& A,
+                         const dealii::Vector<double>& b) {
   dealii::Vector<double> x = b;
   solver.solve(x);
   return max_residual(A, x, b);
@@ -69,14 +71,14 @@ TEST(FeDirectSolver, KeepsTheAnalysisUntilThePatternChanges) {
   fill(A, n, false);
   DirectSolver solver;
   solver.factorize(A);
-  A *= 3.0;  // new values, same pattern
+  A *= 3.0; // new values, same pattern
   solver.factorize(A);
   EXPECT_EQ(solver.symbolic_analyses(), 1u);
   dealii::Vector<double> b(n);
   b = 1.0;
   EXPECT_LT(residual_of_solve(solver, A, b), 1e-12);
 
-  dealii::SparsityPattern wider;  // the pattern grows, as when a new contact pairing appears
+  dealii::SparsityPattern wider; // the pattern grows, as when a new contact pairing appears
   make_pattern(wider, n, true);
   dealii::SparseMatrix<double> B(wider);
   fill(B, n, true);
@@ -91,7 +93,7 @@ TEST(FeDirectSolver, ASingularMatrixThrows) {
   make_pattern(sp, n, false);
   dealii::SparseMatrix<double> A(sp);
   fill(A, n, false);
-  for (unsigned j = 0; j < n; ++j)  // a zero row
+  for (unsigned j = 0; j < n; ++j) // a zero row
     if (sp.exists(3, j)) A.set(3, j, 0.0);
   DirectSolver solver;
   EXPECT_THROW(solver.factorize(A), std::runtime_error);
@@ -103,4 +105,4 @@ TEST(FeDirectSolver, SolveBeforeFactorizeThrows) {
   EXPECT_THROW(solver.solve(b), std::logic_error);
 }
 
-}  // namespace
+} // namespace

@@ -24,7 +24,7 @@ using namespace fe_demo_run;
 
 struct DemoRun {
   int status;
-  std::string output;  // stdout and stderr
+  std::string output; // stdout and stderr
 };
 
 // fe-demo ARGS, optionally after shell commands that set limits (`prefix`).
@@ -45,8 +45,8 @@ const std::string sliding_scene = source + "/fe_demo/scenes/sliding_block.prm";
 // A mesh of one pad cell (material 2) with the corners in the order given.
 std::string one_cell_mesh(const std::string& dir, const std::string& nodes, const std::string& order) {
   const std::string msh = dir + "/cell.msh";
-  std::ofstream(msh) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n" << nodes
-                     << "$EndNodes\n$Elements\n1\n1 3 2 2 2 " << order << "\n$EndElements\n";
+  std::ofstream(msh) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n"
+                     << nodes << "$EndNodes\n$Elements\n1\n1 3 2 2 2 " << order << "\n$EndElements\n";
   return msh;
 }
 
@@ -60,7 +60,7 @@ void serve_once_then_remove(const std::string& path, const std::string& text) {
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   if (fd >= 0) {
-    ::fcntl(fd, F_SETFL, 0);  // blocking writes from here on
+    ::fcntl(fd, F_SETFL, 0); // blocking writes from here on
     for (std::size_t done = 0; done < text.size();) {
       const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
       if (n <= 0) break;
@@ -78,7 +78,7 @@ TEST(FeHostileInput, ExtremeSceneValuesExitTwoNamingTheKey) {
                            "Loading/Stage 1/boundary displacement=0, nan", "Rigid contact/penalty=inf",
                            "Loading/Stage 1/steps=99999999999", "refinements=-1"}) {
     const std::string set = text;
-    const DemoRun r = fe_demo(sliding_scene + " --set \"" + set + "\"");  // one key has an apostrophe
+    const DemoRun r = fe_demo(sliding_scene + " --set \"" + set + "\""); // one key has an apostrophe
     EXPECT_EQ(r.status, 2) << set << "\n" << r.output;
     const std::string key = set.substr(set.rfind('/') + 1, set.find('=') - set.rfind('/') - 1);
     EXPECT_NE(r.output.find(key), std::string::npos) << set << "\n" << r.output;
@@ -89,7 +89,7 @@ TEST(FeHostileInput, MalformedSceneFileExitsTwoNamingTheFile) {
   const std::string dir = scratch("malformed-scene");
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/bad.prm") << "set mesh = " << source << "/meshes/sliding_block.msh\nsubsection Pad\n"
-                                  << "  set shear modulus = \x01\xff garbage\n";  // and no 'end'
+                                  << "  set shear modulus = \x01\xff garbage\n"; // and no 'end'
   const DemoRun r = fe_demo(dir + "/bad.prm");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("bad.prm"), std::string::npos) << r.output;
@@ -101,9 +101,11 @@ TEST(FeHostileInput, InvertedOrCollapsedCellIsRefusedBeforeTheFirstStep) {
   std::filesystem::create_directories(dir);
   const std::string square = "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n";
   // Corners crossed (a bow tie), and three corners on one line (zero area at a corner).
-  for (const auto& [nodes, order] : {std::pair{square, std::string("1 2 4 3")},
-                                     std::pair{std::string("1 0 0 0\n2 1 0 0\n3 2 0 0\n4 0 1 0\n"), std::string("1 2 3 4")}}) {
-    const DemoRun r = fe_demo(patch_scene + " --set mesh=" + one_cell_mesh(dir, nodes, order) + " --output " + dir + "/out");
+  for (const auto& [nodes, order] :
+       {std::pair{square, std::string("1 2 4 3")},
+        std::pair{std::string("1 0 0 0\n2 1 0 0\n3 2 0 0\n4 0 1 0\n"), std::string("1 2 3 4")}}) {
+    const DemoRun r =
+        fe_demo(patch_scene + " --set mesh=" + one_cell_mesh(dir, nodes, order) + " --output " + dir + "/out");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("mesh: file '" + dir + "/cell.msh'"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out/run.json"));
@@ -116,7 +118,8 @@ TEST(FeHostileInput, UnreadableLawFileExitsTwoNamingIt) {
   std::filesystem::create_directories(dir + "/law_is_a_directory.json");
   std::ofstream(dir + "/deep.json") << std::string(100000, '[') << std::string(100000, ']');
   for (const std::string& law : {dir + "/law_is_a_directory.json", dir + "/deep.json"}) {
-    const DemoRun r = fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + law + "' --output " + dir + "/out");
+    const DemoRun r =
+        fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + law + "' --output " + dir + "/out");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find(law), std::string::npos) << r.output;
   }
@@ -136,7 +139,8 @@ TEST(FeHostileInput, LawFileRemovedDuringTheRunLeavesTheRunUnchanged) {
   const std::string fifo = dir + "/law.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::thread server(serve_once_then_remove, fifo, read_text(law));
-  const DemoRun r = fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + fifo + "' --output " + dir + "/run");
+  const DemoRun r =
+      fe_demo(sliding_scene + " --set 'Rigid contact/Friction/law=" + fifo + "' --output " + dir + "/run");
   server.join();
   EXPECT_FALSE(std::filesystem::exists(fifo));
   EXPECT_EQ(r.status, 0) << r.output;

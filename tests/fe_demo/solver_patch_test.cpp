@@ -32,7 +32,7 @@ void expect_uniform_closed_form_pressure(const std::string& name, const std::str
     // The bottom sinks into the plane by -gap: the block itself is shortened by |top| + gap.
     const double s = 1.0 + (top - gap) / height;
     EXPECT_NEAR(p, -uniaxial_strain_stress(G, nu, s), 1e-6 * p) << "X = " << r.at("X");
-    EXPECT_LT(-gap / std::stod(r.at("element_size")), 0.01);  // penetration below 1 % of the element
+    EXPECT_LT(-gap / std::stod(r.at("element_size")), 0.01); // penetration below 1 % of the element
   }
   std::filesystem::remove_all(out);
 }
@@ -74,8 +74,8 @@ TEST(FeSolver, LastResortAttemptDoesNotHideAnUnrecoverableFailure) {
 }
 
 TEST(FeSolver, WrongSceneKeyExitsWithTwoAndNamesIt) {
-  const std::string cmd = std::string(FE_DEMO_EXE) + " " + source +
-                          "/fe_demo/scenes/patch_test.prm --set 'Tool/shapee=plane' 2>&1";
+  const std::string cmd =
+      std::string(FE_DEMO_EXE) + " " + source + "/fe_demo/scenes/patch_test.prm --set 'Tool/shapee=plane' 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
@@ -91,9 +91,11 @@ TEST(FeSolver, SharedVertexBetweenBodiesIsRefused) {
   const std::string out = scratch("shared");
   std::filesystem::create_directories(out);
   const std::string msh = out + "/glued.msh";
-  std::ofstream(msh) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n6\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
-                        "5 0 -1 0\n6 1 -1 0\n$EndNodes\n$Elements\n2\n1 3 2 1 1 1 2 3 4\n2 3 2 2 2 5 6 2 1\n$EndElements\n";
-  const std::string cmd = std::string(FE_DEMO_EXE) + " " + source + "/fe_demo/scenes/patch_test.prm --set mesh=" + msh + " 2>&1";
+  std::ofstream(msh)
+      << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n6\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+         "5 0 -1 0\n6 1 -1 0\n$EndNodes\n$Elements\n2\n1 3 2 1 1 1 2 3 4\n2 3 2 2 2 5 6 2 1\n$EndElements\n";
+  const std::string cmd =
+      std::string(FE_DEMO_EXE) + " " + source + "/fe_demo/scenes/patch_test.prm --set mesh=" + msh + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string output;
   char buffer[256];
@@ -103,4 +105,4 @@ TEST(FeSolver, SharedVertexBetweenBodiesIsRefused) {
   std::filesystem::remove_all(out);
 }
 
-}  // namespace
+} // namespace

@@ -27,7 +27,7 @@ TEST(FeSolver, StripBendingShortStrokeTakesTheNoseAndSpringsBack) {
   const double p_max = run.at("p_max").get<double>(), p_mean = run.at("p_mean").get<double>();
   EXPECT_GT(p_mean, 0.0);
   EXPECT_LT(p_mean, p_max);
-  const double nose = 19e-3 + 0.35e-3;  // punch nose radius + half the strip thickness
+  const double nose = 19e-3 + 0.35e-3; // punch nose radius + half the strip thickness
   const double loaded = run.at("R_f_loaded").get<double>(), released = run.at("R_f_springback").get<double>();
   EXPECT_NEAR(loaded, nose, 0.01 * nose);
   EXPECT_GT(released, loaded);
@@ -43,4 +43,4 @@ TEST(FeSolver, StripBendingShortStrokeTakesTheNoseAndSpringsBack) {
   std::filesystem::remove_all(out);
 }
 
-}  // namespace
+} // namespace

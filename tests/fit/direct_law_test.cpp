@@ -14,7 +14,8 @@ SweepConfig small() {
   return parse_sweep_config(R"({"pressure": {"min": 1e3, "max": 1e6, "count": 2},
                                 "roughness": {"min": 0.3e-6, "max": 1.2e-6, "count": 2},
                                 "modulus": {"min": 6.75e6, "max": 27e6, "count": 2},
-                                "surfaces_per_point": 2, "surface": {"grid_points": 64}})", "test");
+                                "surfaces_per_point": 2, "surface": {"grid_points": 64}})",
+                            "test");
 }
 } // namespace
 
@@ -37,7 +38,7 @@ TEST(DirectLaw, DerivativesAgreeWithAWiderDifference) {
   const auto down = direct_values(small(), {1e5 * std::exp(-h), 0.6e-6, 13.5e6});
   const double dtau = (up.shear_strength - down.shear_strength) / (1e5 * (std::exp(h) - std::exp(-h)));
   EXPECT_NEAR(e.dtau_dp, dtau, 0.02 * std::abs(dtau));
-  EXPECT_GT(e.dtau_dp, 0.0);  // more pressure, more friction stress
+  EXPECT_GT(e.dtau_dp, 0.0); // more pressure, more friction stress
   EXPECT_NEAR(e.dmu_dp, (e.dtau_dp - e.mu_s) / 1e5, 1e-12 * std::abs(e.dmu_dp) + 1e-20);
 }
 
@@ -50,7 +51,8 @@ TEST(DirectLaw, OutsideTheAxesIsReportedAsExtrapolated) {
 
 TEST(DirectLaw, InvalidPointsGiveAStatusAndZeros) {
   const DirectLaw law(small());
-  for (const auto& e : {law.evaluate(0.0, 0.6e-6, 13.5e6), law.evaluate(1e5, -1.0, 13.5e6), law.evaluate(1e5, 0.6e-6, NAN)}) {
+  for (const auto& e :
+       {law.evaluate(0.0, 0.6e-6, 13.5e6), law.evaluate(1e5, -1.0, 13.5e6), law.evaluate(1e5, 0.6e-6, NAN)}) {
     EXPECT_EQ(e.status, Status::invalid_input);
     EXPECT_EQ(e.tau_s, 0.0);
     EXPECT_EQ(e.mu_s, 0.0);
@@ -76,5 +78,5 @@ TEST(LawAccuracy, BatchPathShowsTheScalarPathsErrors) {
   EXPECT_LE(a.batch_shear_strength.max, batch_tolerance);
   EXPECT_LE(a.batch_limiting_displacement.max, batch_tolerance);
   EXPECT_LE(a.batch_max_difference, batch_tolerance);
-  EXPECT_GT(a.batch_max_difference, 0.0);  // the batch path really ran (its exp/log differ from libm's)
+  EXPECT_GT(a.batch_max_difference, 0.0); // the batch path really ran (its exp/log differ from libm's)
 }

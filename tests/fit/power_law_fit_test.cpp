@@ -50,7 +50,8 @@ TEST(PowerLawFit, TwoVariableFormOnASlice) {
 
 TEST(PowerLawFit, NoisyDataGiveImperfectButCloseFit) {
   auto rows = synthetic_rows();
-  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].friction_force *= 1.0 + 0.05 * std::sin(7.0 * static_cast<double>(i));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    rows[i].friction_force *= 1.0 + 0.05 * std::sin(7.0 * static_cast<double>(i));
   const auto f = fit_power_law(rows, FittedQuantity::friction_force);
   EXPECT_NEAR(f.exponents[0], 1.28, 0.02);
   EXPECT_LT(f.r_squared, 1.0);
@@ -66,7 +67,7 @@ TEST(PowerLawFit, ZeroFrictionRowsAreExcludedAndCounted) {
 }
 
 TEST(PowerLawFit, ConstantVariableCannotBeFitted) {
-  const auto rows = rows_at(synthetic_rows(), 2, 6e6);  // E fixed
+  const auto rows = rows_at(synthetic_rows(), 2, 6e6); // E fixed
   EXPECT_THROW(fit_power_law(rows, FittedQuantity::friction_force), friction_law::InputError);
   EXPECT_NO_THROW(fit_power_law(rows, FittedQuantity::friction_force, {true, true, false}));
 }

@@ -19,11 +19,11 @@ SweepConfig small_config() {
   return parse_sweep_config(R"({"pressure": {"min": 1e3, "max": 1e5, "count": 3},
                                 "roughness": {"min": 0.3e-6, "max": 0.6e-6, "count": 2},
                                 "modulus": {"min": 1.35e7, "max": 1.35e7, "count": 1},
-                                "surfaces_per_point": 2, "surface": {"grid_points": 64}})", "test");
+                                "surfaces_per_point": 2, "surface": {"grid_points": 64}})",
+                            "test");
 }
 
-class SweepFiles : public ScratchDirectoryTest {
-};
+class SweepFiles : public ScratchDirectoryTest {};
 
 std::vector<SweepRow> sorted(std::vector<SweepRow> rows) {
   std::sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
@@ -35,7 +35,7 @@ void expect_same_physics(const std::vector<SweepRow>& a, const std::vector<Sweep
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].index, b[i].index);
     EXPECT_EQ(a[i].seed, b[i].seed);
-    EXPECT_EQ(a[i].friction_force, b[i].friction_force) << "task " << a[i].index;  // bit for bit
+    EXPECT_EQ(a[i].friction_force, b[i].friction_force) << "task " << a[i].index; // bit for bit
     EXPECT_EQ(a[i].limiting_displacement, b[i].limiting_displacement);
     EXPECT_EQ(a[i].real_area, b[i].real_area);
   }
@@ -50,7 +50,7 @@ TEST(SweepConfig, GridAndTasks) {
   ASSERT_EQ(tasks.size(), 12u);
   EXPECT_DOUBLE_EQ(tasks.back().pressure, 1e5);
   EXPECT_DOUBLE_EQ(tasks.back().roughness, 0.6e-6);
-  EXPECT_NEAR(tasks[2].pressure, 1e4, 1e-9);  // log-spaced
+  EXPECT_NEAR(tasks[2].pressure, 1e4, 1e-9); // log-spaced
   // Common random numbers: sample 1 has one surface seed at every grid point.
   EXPECT_EQ(tasks[1].seed, tasks[11].seed);
   EXPECT_NE(tasks[0].seed, tasks[1].seed);
@@ -100,7 +100,7 @@ TEST_F(SweepFiles, ResumedSweepEqualsUninterruptedOne) {
   EXPECT_EQ(resumed.already_done, 5u);
   EXPECT_EQ(resumed.ran, 7u);
   expect_same_physics(sorted(read_sweep_results(whole.results_path)), sorted(read_sweep_results(parts.results_path)));
-  EXPECT_EQ(run_sweep(c, parts).ran, 0u);  // nothing left
+  EXPECT_EQ(run_sweep(c, parts).ran, 0u); // nothing left
 }
 
 // Resuming with another configuration must not mix the old rows into the new sweep.
@@ -111,14 +111,14 @@ TEST_F(SweepFiles, ResumingWithAnotherConfigurationIsRefused) {
   o.stop_after = 3;
   run_sweep(c, o);
   o.stop_after = 0;
-  c.pressure.min *= 2.0;  // moves the first point, which the finished rows include
+  c.pressure.min *= 2.0; // moves the first point, which the finished rows include
   try {
     run_sweep(c, o);
     FAIL() << "resumed a results file made by another configuration";
   } catch (const friction_law::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("another sweep configuration"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(read_sweep_results(o.results_path).size(), 3u);  // the file is left as it was
+  EXPECT_EQ(read_sweep_results(o.results_path).size(), 3u); // the file is left as it was
 }
 
 TEST_F(SweepFiles, TornLastLineIsDroppedAndRecomputed) {
@@ -129,7 +129,7 @@ TEST_F(SweepFiles, TornLastLineIsDroppedAndRecomputed) {
   run_sweep(c, o);
   {
     std::ofstream out(o.results_path, std::ios::app);
-    out << "3,1,1,1000004,10000,3e-07";  // a row cut off when the process was killed
+    out << "3,1,1,1000004,10000,3e-07"; // a row cut off when the process was killed
   }
   EXPECT_EQ(read_sweep_results(o.results_path).size(), 3u);
   o.stop_after = 0;
@@ -156,7 +156,7 @@ TEST_F(SweepFiles, RanksSplitTheTasks) {
   std::size_t total = 0;
   for (int rank = 0; rank < 3; ++rank) {
     SweepOptions o;
-  o.results_path = file("r.csv");
+    o.results_path = file("r.csv");
     o.rank = rank;
     o.ranks = 3;
     total += run_sweep(c, o).ran;

@@ -19,7 +19,8 @@ std::vector<double> any_props(FuzzedDataProvider& in, int& nprops) {
   std::vector<double> props(5);
   props[0] = fuzz::physical(in, 5e-7);
   props[1] = fuzz::physical(in, 1e7);
-  props[2] = in.ConsumeIntegralInRange<int>(0, 7) == 0 ? fuzz::any_double(in, 1.0) : in.ConsumeIntegralInRange<int>(0, 2);
+  props[2] =
+      in.ConsumeIntegralInRange<int>(0, 7) == 0 ? fuzz::any_double(in, 1.0) : in.ConsumeIntegralInRange<int>(0, 2);
   props[3] = in.ConsumeBool() ? in.ConsumeProbability<double>() : fuzz::any_double(in, 0.5);
   props[4] = fuzz::physical(in, 1e-9);
   return props;
@@ -39,7 +40,7 @@ void fuzz_fric(FuzzedDataProvider& in) {
   std::memset(&f, 0x5A, sizeof f);
   f.pnewdt = 1.0;
   for (double& s : f.statev) s = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
-  f.statev[nfdir >= 1 && nfdir <= 2 ? nfdir : 1] = in.ConsumeBool() ? 1.0 : 0.0;  // the sliding flag
+  f.statev[nfdir >= 1 && nfdir <= 2 ? nfdir : 1] = in.ConsumeBool() ? 1.0 : 0.0; // the sliding flag
   for (double& g : f.dgam) g = fuzz::physical(in, 1e-7) * (in.ConsumeBool() ? 1 : -1);
   f.press = fuzz::physical(in, 1e5);
   const Fric before = f;
@@ -48,9 +49,9 @@ void fuzz_fric(FuzzedDataProvider& in) {
   const int one = 1, three = 3;
   const char name[80] = {};
   fric_(&lm, f.tau, f.ddtddg, f.ddtddp, f.dslip, &f.sed, &f.sfd, f.ddtddt, &f.pnewdt, f.statev, f.dgam, zero, &f.press,
-        zero, zero, zero, &one, &one, zero, zero, &one, name, name, name, &one, &one, &one, zero, zero, zero, zero, zero,
-        &nfdir, &three, &one, &nstatv, zero, props.data(), &nprops, 80, 80, 80);
-  if (f.pnewdt != 1.0) {  // the error path: PNEWDT lowered, nothing else written
+        zero, zero, zero, &one, &one, zero, zero, &one, name, name, name, &one, &one, &one, zero, zero, zero, zero,
+        zero, &nfdir, &three, &one, &nstatv, zero, props.data(), &nprops, 80, 80, 80);
+  if (f.pnewdt != 1.0) { // the error path: PNEWDT lowered, nothing else written
     fuzz::require(f.pnewdt == 0.5, "FRIC: the cut-back request sets PNEWDT = 0.5");
     Fric expected = f;
     expected.pnewdt = 1.0;
@@ -58,7 +59,7 @@ void fuzz_fric(FuzzedDataProvider& in) {
                   "FRIC: an error writes nothing but PNEWDT");
     return;
   }
-  if (lm_before == 2) return;  // open contact: nothing written
+  if (lm_before == 2) return; // open contact: nothing written
   fuzz::require(lm == 0, "FRIC: an update sets LM = 0");
   const int n = nfdir;
   bool finite = std::isfinite(f.sed) && std::isfinite(f.sfd);
@@ -99,10 +100,10 @@ void fuzz_vfriction(FuzzedDataProvider& in) {
   const int zero_i[64] = {};
   const double zero[64] = {};
   const char name[80] = {};
-  vfriction_(ft.data(), nullptr, &nblock, &nblock, zero_i, zero_i, zero_i, zero_i, &nfricdir, &nfricdir, zero_i, &nprops,
-             zero_i, zero_i, zero_i, zero, name, name, name, zero_i, zero_i, props.data(), zero, stick.data(), zero,
-             fnormal.data(), area.data(), zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, 80, 80,
-             80);
+  vfriction_(ft.data(), nullptr, &nblock, &nblock, zero_i, zero_i, zero_i, zero_i, &nfricdir, &nfricdir, zero_i,
+             &nprops, zero_i, zero_i, zero_i, zero, name, name, name, zero_i, zero_i, props.data(), zero, stick.data(),
+             zero, fnormal.data(), area.data(), zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
+             80, 80, 80);
   for (std::size_t k = 0; k < nb; ++k) {
     const double f = ft[k * static_cast<std::size_t>(nfricdir)];
     fuzz::require(std::isfinite(f) && f <= 0.0, "VFRICTION: fTangential(1) finite and opposing the slip");

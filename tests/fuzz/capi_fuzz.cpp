@@ -8,16 +8,16 @@
 #include "fuzz_invariants.hpp"
 
 #include "friction_law/friction_law.h"
-#include "friction_law/runtime/law.hpp"  // batch_tolerance
+#include "friction_law/runtime/law.hpp" // batch_tolerance
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <initializer_list>
-#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,8 +56,9 @@ bool same_bits(const void* a, const void* b, std::size_t n) { return std::memcmp
 
 // Both sides of a failed comparison, for the finding's log.
 void print_pair(const char* what, const friction_law_evaluation& a, const friction_law_evaluation& b) {
-  std::fprintf(stderr, "%s: array status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n"
-                       "       scalar status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n",
+  std::fprintf(stderr,
+               "%s: array status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n"
+               "       scalar status %d in_range %d mu %.17g tau %.17g delta %.17g dmu %.17g dtau %.17g ddelta %.17g\n",
                what, a.status, a.in_range, a.mu_s, a.tau_s, a.delta_l, a.dmu_dp, a.dtau_dp, a.ddelta_dp, b.status,
                b.in_range, b.mu_s, b.tau_s, b.delta_l, b.dmu_dp, b.dtau_dp, b.ddelta_dp);
 }
@@ -120,8 +121,8 @@ bool update_close(const friction_law_stick_slip_result& a, const friction_law_st
   if (std::abs(b.traction_limit) < 1e-290) return true;
   const double slip_scale = magnitude({b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0],
                                        b.state.elastic_slip[1], b.state.accumulated_slip});
-  const double dissipation_scale = std::max(magnitude({b.dissipation_increment, b.state.dissipation}),
-                                            std::abs(b.traction_limit) * slip_scale);
+  const double dissipation_scale =
+      std::max(magnitude({b.dissipation_increment, b.state.dissipation}), std::abs(b.traction_limit) * slip_scale);
   return group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit},
                      tol) &&
          group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}, tol) &&
@@ -133,27 +134,28 @@ bool update_close(const friction_law_stick_slip_result& a, const friction_law_st
          group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
                      {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}, tol) &&
          near(a.dissipation_increment, b.dissipation_increment, tol, dissipation_scale) &&
-         near(a.state.dissipation, b.state.dissipation, tol, dissipation_scale) &&
-         group_close({a.mu_s}, {b.mu_s}, tol);
+         near(a.state.dissipation, b.state.dissipation, tol, dissipation_scale) && group_close({a.mu_s}, {b.mu_s}, tol);
 }
 
 // Both sides of a failed stick/slip comparison and the point's inputs, for the finding's log.
-void print_update_pair(int n, const friction_law_contact& c, const friction_law_stick_slip_input& in, const friction_law_slip_state& start,
-                       const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
-  std::fprintf(stderr, "R_a %.17g E %.17g policy %d dynamic_ratio %.17g delta_min %.17g\n", c.R_a,
-               c.E, c.policy, c.dynamic_ratio, c.delta_min);
+void print_update_pair(int n, const friction_law_contact& c, const friction_law_stick_slip_input& in,
+                       const friction_law_slip_state& start, const friction_law_stick_slip_result& a,
+                       const friction_law_stick_slip_result& b) {
+  std::fprintf(stderr, "R_a %.17g E %.17g policy %d dynamic_ratio %.17g delta_min %.17g\n", c.R_a, c.E, c.policy,
+               c.dynamic_ratio, c.delta_min);
   std::fprintf(stderr, "n %d p %.17g dg (%.17g, %.17g) open %d start (%.17g, %.17g) acc %.17g sliding %d\n", n,
                in.pressure, in.slip_increment[0], in.slip_increment[1], in.open, start.elastic_slip[0],
                start.elastic_slip[1], start.accumulated_slip, start.sliding);
   for (const auto* r : {&a, &b})
-    std::fprintf(stderr, "%s branch %d law_status %d sliding %d tau (%.17g, %.17g) limit %.17g mu %.17g "
-                         "dtau_dp (%.17g, %.17g) plastic (%.17g, %.17g) elastic (%.17g, %.17g) acc %.17g "
-                         "dtau_dgamma (%.17g, %.17g, %.17g, %.17g) dD %.17g D %.17g\n",
+    std::fprintf(stderr,
+                 "%s branch %d law_status %d sliding %d tau (%.17g, %.17g) limit %.17g mu %.17g "
+                 "dtau_dp (%.17g, %.17g) plastic (%.17g, %.17g) elastic (%.17g, %.17g) acc %.17g "
+                 "dtau_dgamma (%.17g, %.17g, %.17g, %.17g) dD %.17g D %.17g\n",
                  r == &a ? "array " : "scalar", r->branch, r->law_status, r->state.sliding, r->traction[0],
                  r->traction[1], r->traction_limit, r->mu_s, r->dtau_dp[0], r->dtau_dp[1], r->plastic_slip[0],
                  r->plastic_slip[1], r->state.elastic_slip[0], r->state.elastic_slip[1], r->state.accumulated_slip,
-                 r->dtau_dgamma[0], r->dtau_dgamma[1], r->dtau_dgamma[2], r->dtau_dgamma[3],
-                 r->dissipation_increment, r->state.dissipation);
+                 r->dtau_dgamma[0], r->dtau_dgamma[1], r->dtau_dgamma[2], r->dtau_dgamma[3], r->dissipation_increment,
+                 r->state.dissipation);
 }
 
 void check_values(int status, const friction_law_evaluation& v) {
@@ -176,12 +178,13 @@ void fuzz_evaluate(const friction_law_law* law, FuzzedDataProvider& in) {
   const std::size_t nr = shared_surface ? 1 : n;
   std::vector<friction_law_evaluation> array(n), scalar(n);
   friction_law_counters ca{}, cs{};
-  const int first = friction_law_evaluate_array(law, n, p.data(), r.data(), nr, e.data(), nr, policy, array.data(), &ca);
+  const int first =
+      friction_law_evaluate_array(law, n, p.data(), r.data(), nr, e.data(), nr, policy, array.data(), &ca);
   int expected_first = FRICTION_LAW_OK;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = shared_surface ? 0 : i;
     const int s = friction_law_evaluate(law, p[i], r[k], e[k], policy, &scalar[i], &cs);
-    if (s == FRICTION_LAW_INVALID_ARGUMENT) {  // an unknown policy code: nothing is evaluated
+    if (s == FRICTION_LAW_INVALID_ARGUMENT) { // an unknown policy code: nothing is evaluated
       fuzz::require(first == FRICTION_LAW_INVALID_ARGUMENT, "evaluate_array refuses an unknown policy too");
       return;
     }
@@ -189,7 +192,7 @@ void fuzz_evaluate(const friction_law_law* law, FuzzedDataProvider& in) {
     if (s < 0 && expected_first == FRICTION_LAW_OK) expected_first = s;
   }
   fuzz::require(first == expected_first, "evaluate_array returns the first failing scalar status");
-  const bool scalar_path = nr > 1 || is_coulomb(law);  // one value of R_a and E (nr = 1) takes the batch
+  const bool scalar_path = nr > 1 || is_coulomb(law); // one value of R_a and E (nr = 1) takes the batch
   for (std::size_t i = 0; i < n; ++i) {
     const bool ok = scalar_path ? same_bits(&array[i], &scalar[i], sizeof array[i]) : batch_close(array[i], scalar[i]);
     if (!ok) {
@@ -207,17 +210,18 @@ friction_law_contact any_contact(FuzzedDataProvider& in) {
   friction_law_contact c;
   friction_law_contact_init(&c, fuzz::physical(in, 5e-7), fuzz::physical(in, 1e7));
   c.policy = any_policy(in);
-  if (in.ConsumeBool()) c.dynamic_ratio = in.ConsumeBool() ? in.ConsumeProbability<double>() : fuzz::any_double(in, 0.5);
+  if (in.ConsumeBool())
+    c.dynamic_ratio = in.ConsumeBool() ? in.ConsumeProbability<double>() : fuzz::any_double(in, 0.5);
   if (in.ConsumeBool()) c.delta_min = fuzz::physical(in, 1e-9);
   return c;
 }
 
 void check_update(int n, const friction_law_slip_state& start, const friction_law_stick_slip_result& r) {
-  const bool finite = fuzz::all_finite({r.traction[0], r.traction[1], r.dtau_dgamma[0], r.dtau_dgamma[1],
-                                        r.dtau_dgamma[2], r.dtau_dgamma[3], r.dtau_dp[0], r.dtau_dp[1],
-                                        r.plastic_slip[0], r.plastic_slip[1], r.dissipation_increment, r.mu_s,
-                                        r.traction_limit, r.state.elastic_slip[0], r.state.elastic_slip[1],
-                                        r.state.accumulated_slip, r.state.dissipation});
+  const bool finite =
+      fuzz::all_finite({r.traction[0], r.traction[1], r.dtau_dgamma[0], r.dtau_dgamma[1], r.dtau_dgamma[2],
+                        r.dtau_dgamma[3], r.dtau_dp[0], r.dtau_dp[1], r.plastic_slip[0], r.plastic_slip[1],
+                        r.dissipation_increment, r.mu_s, r.traction_limit, r.state.elastic_slip[0],
+                        r.state.elastic_slip[1], r.state.accumulated_slip, r.state.dissipation});
   fuzz::require(finite, "stick/slip: a success status carries finite values");
   if (!fuzz::within_limit(r.traction[0], n == 2 ? r.traction[1] : 0.0, r.traction_limit))
     std::fprintf(stderr, "n %d branch %d tau (%.17g, %.17g) limit %.17g\n", n, r.branch, r.traction[0], r.traction[1],
@@ -230,7 +234,7 @@ void check_update(int n, const friction_law_slip_state& start, const friction_la
 }
 
 void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
-  const int n = in.ConsumeIntegralInRange<int>(0, 3);  // 0 and 3 are invalid slip-direction counts
+  const int n = in.ConsumeIntegralInRange<int>(0, 3); // 0 and 3 are invalid slip-direction counts
   const friction_law_contact contact = any_contact(in);
   const std::size_t count = in.ConsumeIntegralInRange<std::size_t>(1, 6);
   std::vector<friction_law_stick_slip_input> inputs(count);
@@ -254,8 +258,10 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
   int expected_first = FRICTION_LAW_OK;
   for (std::size_t i = 0; i < count; ++i) {
     scalar_status[i] = friction_law_stick_slip(law, n, &contact, &inputs[i], &starts[i], &scalar[i], nullptr);
-    if (scalar_status[i] >= 0) check_update(n, starts[i], scalar[i]);
-    else fuzz::require(same_bits(&scalar[i], &blank, sizeof blank), "stick/slip: a failure leaves the result untouched");
+    if (scalar_status[i] >= 0)
+      check_update(n, starts[i], scalar[i]);
+    else
+      fuzz::require(same_bits(&scalar[i], &blank, sizeof blank), "stick/slip: a failure leaves the result untouched");
     if (scalar_status[i] < 0 && expected_first == FRICTION_LAW_OK) expected_first = scalar_status[i];
   }
   const int first = friction_law_stick_slip_array(law, n, &contact, count, inputs.data(), starts.data(), array.data(),
@@ -265,9 +271,11 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
   fuzz::require(array_status == scalar_status, "stick_slip_array statuses equal the scalar ones");
   for (std::size_t i = 0; i < count; ++i) {
     if (array_status[i] < 0)
-      fuzz::require(same_bits(&array[i], &blank, sizeof blank), "stick_slip_array: a failure leaves the result untouched");
+      fuzz::require(same_bits(&array[i], &blank, sizeof blank),
+                    "stick_slip_array: a failure leaves the result untouched");
     else if (is_coulomb(law))
-      fuzz::require(same_bits(&array[i], &scalar[i], sizeof blank), "stick_slip_array with Coulomb equals the scalar calls bit for bit");
+      fuzz::require(same_bits(&array[i], &scalar[i], sizeof blank),
+                    "stick_slip_array with Coulomb equals the scalar calls bit for bit");
     else {
       if (!update_close(array[i], scalar[i])) print_update_pair(n, contact, inputs[i], starts[i], array[i], scalar[i]);
       fuzz::require(update_close(array[i], scalar[i]), "stick_slip_array is within its tolerance of the scalar calls");
@@ -281,7 +289,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   const auto& all = laws();
   const friction_law_law* law = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)].get();
-  if (in.ConsumeBool()) fuzz_evaluate(law, in);
-  else fuzz_stick_slip(law, in);
+  if (in.ConsumeBool())
+    fuzz_evaluate(law, in);
+  else
+    fuzz_stick_slip(law, in);
   return 0;
 }

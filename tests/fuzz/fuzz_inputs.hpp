@@ -16,8 +16,17 @@ inline double any_double(FuzzedDataProvider& in, double typical) {
   case 1: return in.ConsumeFloatingPoint<double>();
   case 2: return typical * std::pow(10.0, in.ConsumeFloatingPointInRange<double>(-12.0, 12.0));
   default: {
-    static constexpr double special[] = {0.0, -0.0, 1.0, -1.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-                                         -1.7976931348623157e308, INFINITY, -INFINITY, NAN};
+    static constexpr double special[] = {0.0,
+                                         -0.0,
+                                         1.0,
+                                         -1.0,
+                                         5e-324,
+                                         2.2250738585072014e-308,
+                                         1.7976931348623157e308,
+                                         -1.7976931348623157e308,
+                                         INFINITY,
+                                         -INFINITY,
+                                         NAN};
     return special[in.ConsumeIntegralInRange<std::size_t>(0, std::size(special) - 1)];
   }
   }

@@ -24,8 +24,8 @@ inline bool all_finite(std::initializer_list<double> values) {
 // |tau| <= limit to within the rounding of a 2-vector's length (the slip branch is tau_lim * u/|u|):
 // 4 ulp relative, and 4 times the smallest subnormal where the tractions themselves are subnormal.
 inline bool within_limit(double t0, double t1, double limit) {
-  return std::hypot(t0, t1) <= limit * (1.0 + 4 * std::numeric_limits<double>::epsilon()) +
-                                   4 * std::numeric_limits<double>::denorm_min();
+  return std::hypot(t0, t1) <=
+         limit * (1.0 + 4 * std::numeric_limits<double>::epsilon()) + 4 * std::numeric_limits<double>::denorm_min();
 }
 
 } // namespace fuzz

@@ -11,12 +11,12 @@
 #include <numbers>
 
 namespace fm = friction_law::model;
-using friction_law::InputError;
 using fm::AdhesionRegime;
+using friction_law::InputError;
 
 namespace {
 constexpr double pi = std::numbers::pi;
-constexpr double z0 = 3e-10;  // the equilibrium spacing that reproduces Table 4.1
+constexpr double z0 = 3e-10; // the equilibrium spacing that reproduces Table 4.1
 } // namespace
 
 TEST(AdhesionMap, EffectiveModulusAgainstARigidFlat) {
@@ -34,7 +34,7 @@ TEST(AdhesionMap, DugdaleFormOfEq411AgreesWithTheTaborForm) {
   const double r = 5e-6, w = 0.07, e = 1.8e8;
   const double sigma0 = fm::dugdale_stress(w, z0);
   EXPECT_DOUBLE_EQ(fm::dugdale_range(z0), 0.97 * z0);
-  EXPECT_DOUBLE_EQ(sigma0 * fm::dugdale_range(z0), w);  // same separation energy
+  EXPECT_DOUBLE_EQ(sigma0 * fm::dugdale_range(z0), w); // same separation energy
   const double lambda = fm::maugis_parameter_from_dugdale_stress(sigma0, r, w, e);
   // σ0 = W/(0.97 z0) makes λ = (9/2π)^(1/3)/0.97 μ_T = 1.1622 μ_T, within 0.2 % of eq. 4.11's 1.16.
   EXPECT_NEAR(lambda / fm::tabor_parameter(r, w, e, z0), std::cbrt(9.0 / (2.0 * pi)) / 0.97, 1e-12);
@@ -45,7 +45,9 @@ TEST(AdhesionMap, ReproducesTable41) {
   // E from Table A.1 (38 MPa, 133 MPa), ν = 0.5 against a rigid flat, z0 = 0.3 nm, and W12 the
   // unrounded geometric means of Table 3.3's energies (71.2 and 72.6 mJ/m²). The printed F̄
   // column matches F_n = 1e-5 N; the 1e-3 N in the table heading gives 100 times larger values.
-  struct Row { double e, gamma_rubber, r, lambda, f_bar; };
+  struct Row {
+    double e, gamma_rubber, r, lambda, f_bar;
+  };
   const std::array<Row, 6> rows{{{38e6, 0.027, 5e-5, 178.8, 0.89},
                                  {38e6, 0.027, 5e-6, 82.9, 8.9},
                                  {38e6, 0.027, 5e-7, 38.5, 89.4},
@@ -55,9 +57,9 @@ TEST(AdhesionMap, ReproducesTable41) {
   for (const auto& row : rows) {
     const double w = fm::work_of_adhesion_geometric_mean(row.gamma_rubber, 0.047);
     const auto p = fm::locate_on_adhesion_map(row.r, 1e-5, row.e, 0.5, w, z0);
-    EXPECT_NEAR(p.lambda, row.lambda, 0.1) << row.e << " " << row.r;  // 82.99 is printed as 82.9
+    EXPECT_NEAR(p.lambda, row.lambda, 0.1) << row.e << " " << row.r; // 82.99 is printed as 82.9
     EXPECT_NEAR(p.F_bar, row.f_bar, 0.006 * row.f_bar) << row.e << " " << row.r;
-    EXPECT_EQ(p.regime, AdhesionRegime::jkr) << row.e << " " << row.r;  // "all cases ... JKR"
+    EXPECT_EQ(p.regime, AdhesionRegime::jkr) << row.e << " " << row.r; // "all cases ... JKR"
   }
   // Read literally (F_n = 1e-3 N) the smaller asperities would be Hertzian on our map.
   const double w80 = fm::work_of_adhesion_geometric_mean(0.027, 0.047);

@@ -55,8 +55,10 @@ enum class Trend { rising, falling };
 
 void expect_trend(const std::vector<StaticFriction>& r, double StaticFriction::*field, Trend trend, const char* what) {
   for (std::size_t i = 1; i < r.size(); ++i) {
-    if (trend == Trend::rising) EXPECT_GT(r[i].*field, r[i - 1].*field) << what << " at step " << i;
-    else EXPECT_LT(r[i].*field, r[i - 1].*field) << what << " at step " << i;
+    if (trend == Trend::rising)
+      EXPECT_GT(r[i].*field, r[i - 1].*field) << what << " at step " << i;
+    else
+      EXPECT_LT(r[i].*field, r[i - 1].*field) << what << " at step " << i;
   }
 }
 
@@ -97,8 +99,8 @@ TEST(Asperity, ElasticBulkHasClosedFormTimeOfSliding) {
   in.material = ViscoelasticMaterial::elastic(6.4e7);
   const double phi = 1.0 / 6.4e7;
   const double a = std::cbrt(3.0 * in.radius * 1.0 * phi / 8.0);
-  const double expected = in.layer.viscosity *
-                          (3.0 * pi * a * phi * 1.5 / (16.0 * in.layer.thickness) - 1.0 / in.layer.shear_modulus);
+  const double expected =
+      in.layer.viscosity * (3.0 * pi * a * phi * 1.5 / (16.0 * in.layer.thickness) - 1.0 / in.layer.shear_modulus);
   const auto r = solve(in);
   EXPECT_NEAR(r.t_max, expected, 1e-10 * expected);
   EXPECT_NEAR(r.contact_radius, a, 1e-15);
@@ -129,7 +131,8 @@ TEST(Asperity, LimitingDisplacementIsTwiceEdgeSlipEq460) {
 TEST(Asperity, NormalLoadTrendsOfSection463) {
   for (const auto& base : {table_4_6_inputs(1.0), table_4_7_inputs()}) {
     const double f0 = base.normal.normal_load;
-    const auto r = sweep(base, log_space(0.1 * f0, 10.0 * f0, 7), [](AsperityInputs& in, double v) { in.normal.normal_load = v; });
+    const auto r =
+        sweep(base, log_space(0.1 * f0, 10.0 * f0, 7), [](AsperityInputs& in, double v) { in.normal.normal_load = v; });
     expect_trend(r, &StaticFriction::static_friction_force, Trend::rising, "F_s vs F_n");
     expect_trend(r, &StaticFriction::limiting_displacement, Trend::rising, "delta_l vs F_n");
     expect_trend(r, &StaticFriction::static_friction_coefficient, Trend::falling, "mu_s vs F_n");
@@ -155,14 +158,16 @@ TEST(Asperity, StifferBulkGivesLessFrictionFig433To436) {
 }
 
 TEST(Asperity, ThickerLayerGivesLessFrictionFig439To440) {
-  const auto r = sweep(table_4_7_inputs(), log_space(1e-9, 1e-8, 5), [](AsperityInputs& in, double v) { in.layer.thickness = v; });
+  const auto r =
+      sweep(table_4_7_inputs(), log_space(1e-9, 1e-8, 5), [](AsperityInputs& in, double v) { in.layer.thickness = v; });
   expect_trend(r, &StaticFriction::static_friction_force, Trend::falling, "F_s vs h");
   expect_trend(r, &StaticFriction::limiting_displacement, Trend::falling, "delta_l vs h");
   expect_trend(r, &StaticFriction::static_friction_coefficient, Trend::falling, "mu_s vs h");
 }
 
 TEST(Asperity, LargerRadiusGivesMoreFrictionFig441To442) {
-  const auto r = sweep(table_4_7_inputs(), log_space(1e-5, 1e-3, 6), [](AsperityInputs& in, double v) { in.radius = v; });
+  const auto r =
+      sweep(table_4_7_inputs(), log_space(1e-5, 1e-3, 6), [](AsperityInputs& in, double v) { in.radius = v; });
   expect_trend(r, &StaticFriction::static_friction_force, Trend::rising, "F_s vs R");
   expect_trend(r, &StaticFriction::limiting_displacement, Trend::rising, "delta_l vs R");
   expect_trend(r, &StaticFriction::static_friction_coefficient, Trend::rising, "mu_s vs R");
@@ -215,7 +220,8 @@ TEST(Asperity, PreSlidingCurveEndsAtSlidingPoint) {
   EXPECT_NEAR(curve.back().tangential_load, r.static_friction_force, 1e-12);
   EXPECT_NEAR(curve.back().tangential_displacement, r.limiting_displacement, 1e-9 * r.limiting_displacement);
   EXPECT_NEAR(curve.back().stick_radius, 0.0, 1e-3 * r.contact_radius);
-  for (std::size_t i = 1; i < curve.size(); ++i) EXPECT_GT(curve[i].tangential_displacement, curve[i - 1].tangential_displacement);
+  for (std::size_t i = 1; i < curve.size(); ++i)
+    EXPECT_GT(curve[i].tangential_displacement, curve[i - 1].tangential_displacement);
 }
 
 TEST(Asperity, RejectsInvalidInputsNamingTheParameter) {
@@ -258,8 +264,10 @@ void check_extremes(const std::function<void(AsperityInputs&, double)>& set, dou
     StaticFriction r{};
     ASSERT_NO_THROW(r = solve(in)) << "value " << v;
     expect_finite(r);
-    if (fs_trend == Trend::rising) EXPECT_GE(r.static_friction_force, previous) << "value " << v;
-    else EXPECT_LE(r.static_friction_force, previous) << "value " << v;
+    if (fs_trend == Trend::rising)
+      EXPECT_GE(r.static_friction_force, previous) << "value " << v;
+    else
+      EXPECT_LE(r.static_friction_force, previous) << "value " << v;
     previous = r.static_friction_force;
   }
 }
@@ -267,7 +275,8 @@ void check_extremes(const std::function<void(AsperityInputs&, double)>& set, dou
 
 TEST(AsperityExtremes, NormalLoadFrom1e12To1e3Newton) {
   for (bool adhesion : {false, true})
-    check_extremes([](AsperityInputs& in, double v) { in.normal.normal_load = v; }, 1e-12, 1e3, adhesion, Trend::rising);
+    check_extremes([](AsperityInputs& in, double v) { in.normal.normal_load = v; }, 1e-12, 1e3, adhesion,
+                   Trend::rising);
 }
 
 TEST(AsperityExtremes, RadiusFrom1e7To0p1Metre) {
@@ -282,7 +291,8 @@ TEST(AsperityExtremes, LayerThicknessFrom1e10To1e5Metre) {
 
 TEST(AsperityExtremes, SpringG1From1e5To1e10Pascal) {
   for (bool adhesion : {false, true})
-    check_extremes([](AsperityInputs& in, double v) { in.material = ViscoelasticMaterial::standard_linear_solid(v, 2.3e8, 1.5e9); },
+    check_extremes([](AsperityInputs& in,
+                      double v) { in.material = ViscoelasticMaterial::standard_linear_solid(v, 2.3e8, 1.5e9); },
                    1e5, 1e10, adhesion, Trend::falling);
 }
 

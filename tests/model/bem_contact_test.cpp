@@ -19,8 +19,8 @@ using std::numbers::pi;
 
 namespace {
 
-constexpr double e_star = 1e7;  // [Pa], a rubber-like reduced modulus
-constexpr double dx = 1e-6;     // [m]
+constexpr double e_star = 1e7; // [Pa], a rubber-like reduced modulus
+constexpr double dx = 1e-6;    // [m]
 
 // Paraboloid of radius R with its apex on cell (n/2, n/2): h = −r²/(2R), so max(h) = 0.
 HeightMap paraboloid(std::size_t n, double radius) {
@@ -35,9 +35,9 @@ HeightMap paraboloid(std::size_t n, double radius) {
 }
 
 struct HertzErrors {
-  double approach_ratio;       // BEM approach / (a²/R)
-  double radius_error;         // |sqrt(A/π) − a| [m]
-  double pressure_error;       // max |p − p_Hertz| over cells with r < 0.99 a [Pa]
+  double approach_ratio; // BEM approach / (a²/R)
+  double radius_error;   // |sqrt(A/π) − a| [m]
+  double pressure_error; // max |p − p_Hertz| over cells with r < 0.99 a [Pa]
   int iterations;
 };
 
@@ -57,7 +57,8 @@ HertzErrors hertz_errors(std::size_t n, double radius) {
       const double x = (static_cast<double>(i) - static_cast<double>(n / 2)) * dx;
       const double y = (static_cast<double>(j) - static_cast<double>(n / 2)) * dx;
       const double r = std::hypot(x, y);
-      if (r < 0.99 * a) error = std::max(error, std::abs(s.pressure[j * n + i] - p0 * std::sqrt(1.0 - r * r / (a * a))));
+      if (r < 0.99 * a)
+        error = std::max(error, std::abs(s.pressure[j * n + i] - p0 * std::sqrt(1.0 - r * r / (a * a))));
     }
   EXPECT_NEAR(s.total_load, load, 1e-12 * load);
   return {s.approach / (a * a / radius), std::abs(std::sqrt(s.contact_area / pi) - a), error, s.iterations};
@@ -68,7 +69,8 @@ HeightMap wavy(std::size_t nx, std::size_t ny, double amplitude) {
   HeightMap h(nx, ny, dx, dx);
   const double lambda = static_cast<double>(nx) * dx;
   for (std::size_t j = 0; j < ny; ++j)
-    for (std::size_t i = 0; i < nx; ++i) h(i, j) = amplitude * std::cos(2.0 * pi * static_cast<double>(i) * dx / lambda);
+    for (std::size_t i = 0; i < nx; ++i)
+      h(i, j) = amplitude * std::cos(2.0 * pi * static_cast<double>(i) * dx / lambda);
   return h;
 }
 
@@ -154,7 +156,7 @@ TEST(BemSelfAffine, AreaIsProportionalToLoadWithKappaNearTwo) {
     BemSolver solver(512, 512, dx, dx, true);
     BemSolution previous;
     const BemSolution* warm = nullptr;
-    for (double load_ratio : {0.005, 0.01, 0.02}) {  // p̄/(E* h'_rms)
+    for (double load_ratio : {0.005, 0.01, 0.02}) { // p̄/(E* h'_rms)
       const auto s = solver.solve_under_load(h, e_star, load_ratio * e_star * slope * nominal_area(h), {}, warm);
       ASSERT_LT(s.area_fraction, 0.05);
       const double kappa = s.area_fraction / load_ratio;
@@ -194,7 +196,8 @@ TEST(BemConvergence, WholeRangeOfAreaFractionsConverges) {
         previous = s;
         warm = &previous;
       }
-      EXPECT_DOUBLE_EQ(first_fraction * static_cast<double>(h.size()), 1.0) << "surface " << k << " periodic " << periodic;
+      EXPECT_DOUBLE_EQ(first_fraction * static_cast<double>(h.size()), 1.0)
+          << "surface " << k << " periodic " << periodic;
       EXPECT_GT(last_fraction, 0.9) << "surface " << k << " periodic " << periodic;
     }
   }
@@ -239,7 +242,8 @@ TEST(BemControl, LoadAndMeanGapControlAgree) {
     EXPECT_NEAR(by_gap.approach, by_load.approach, 1e-6 * by_load.approach);
     EXPECT_NEAR(by_gap.mean_gap, by_load.mean_gap, 1e-6 * by_load.mean_gap);
     double worst = 0.0;
-    for (std::size_t i = 0; i < h.size(); ++i) worst = std::max(worst, std::abs(by_gap.pressure[i] - by_load.pressure[i]));
+    for (std::size_t i = 0; i < h.size(); ++i)
+      worst = std::max(worst, std::abs(by_gap.pressure[i] - by_load.pressure[i]));
     EXPECT_LT(worst, 1e-5 * by_load.max_pressure);
   }
 }
@@ -288,9 +292,9 @@ TEST(BemInput, RejectsInvalidArguments) {
   bad = {};
   bad.max_iterations = 0;
   EXPECT_THROW(solve_bem_under_load(h, e_star, 1.0, bad), InputError);
-  EXPECT_THROW(solve_bem_under_load(HeightMap(64, 64, dx, dx), e_star, 1.0), InputError);  // flat
+  EXPECT_THROW(solve_bem_under_load(HeightMap(64, 64, dx, dx), e_star, 1.0), InputError); // flat
   BemSolver solver(32, 32, dx, dx, true);
-  EXPECT_THROW(solver.solve_under_load(h, e_star, 1.0), InputError);  // grid mismatch
+  EXPECT_THROW(solver.solve_under_load(h, e_star, 1.0), InputError); // grid mismatch
   BemSolution wrong;
   wrong.nx = wrong.ny = 32;
   wrong.pressure.assign(32 * 32, 1.0);
@@ -313,6 +317,6 @@ TEST(BemSolver, ReusedAcrossModuliScalesWithLoadOverModulus) {
   EXPECT_NEAR(stiff.approach, soft.approach, 1e-9 * soft.approach);
   for (std::size_t i = 0; i < h.size(); ++i) {
     EXPECT_NEAR(stiff.pressure[i], 2.0 * soft.pressure[i], 1e-9 * soft.max_pressure);
-    EXPECT_EQ(fresh.pressure[i], soft.pressure[i]);  // same arithmetic, cached or not
+    EXPECT_EQ(fresh.pressure[i], soft.pressure[i]); // same arithmetic, cached or not
   }
 }

@@ -22,7 +22,7 @@ HeightMap surface(double rq, std::uint64_t seed = 3) {
 ContactInputs at_pressure(const HeightMap& m, double p) {
   ContactInputs in;
   in.total_load = p * m.length_x() * m.length_y();
-  in.spots.periodic = true;  // generated surfaces are periodic
+  in.spots.periodic = true; // generated surfaces are periodic
   in.friction.curve_points = 0;
   return in;
 }
@@ -49,7 +49,7 @@ TEST(ContactModel, CommonOutputsAreConsistentForEveryModel) {
     EXPECT_GT(r.peak_pressure, r.mean_pressure);
     EXPECT_GT(r.friction.static_friction_force, 0.0);
     EXPECT_NEAR(r.friction.static_friction_coefficient, r.friction.static_friction_force / r.total_load, 1e-6);
-    EXPECT_NEAR(r.friction.total_normal_load / r.total_load, 1.0, 1e-6);  // the spots carry the load
+    EXPECT_NEAR(r.friction.total_normal_load / r.total_load, 1.0, 1e-6); // the spots carry the load
     EXPECT_TRUE(r.warnings.empty());
   }
 }
@@ -67,9 +67,10 @@ TEST(ContactModel, StatisticalUsesTheSummitsOfTheMap) {
   for (const auto& sp : g.spots) EXPECT_DOUBLE_EQ(sp.friction.radius, st.radius);
   in.summit_heights = SummitHeightModel::empirical;
   const ContactResult e = solve_contact(ContactModelKind::statistical, m, in);
-  EXPECT_NEAR(e.real_area / g.real_area, 1.0, 0.5);  // same summits, measured instead of Gaussian heights
+  EXPECT_NEAR(e.real_area / g.real_area, 1.0, 0.5); // same summits, measured instead of Gaussian heights
   in.nominal_area = 2.0 * m.length_x() * m.length_y();
-  EXPECT_NEAR(solve_contact(ContactModelKind::statistical, m, in).nominal_pressure, in.total_load / *in.nominal_area, 1e-9);
+  EXPECT_NEAR(solve_contact(ContactModelKind::statistical, m, in).nominal_pressure, in.total_load / *in.nominal_area,
+              1e-9);
 }
 
 TEST(ContactModel, DeterministicReportsItsSpotsAndFields) {
@@ -119,7 +120,9 @@ TEST(ContactModel, SmootherSurfacesGiveLargerStaticFrictionCoefficients) {
 // Fig. 5.20: μ_s falls with load for summits and rises for equivalent asperities (smooth surface).
 TEST(ContactModel, FrictionCoefficientTrendsWithLoadFollowFig520) {
   const HeightMap m = surface(1.6e-8);
-  auto mu = [&](ContactModelKind k, double p) { return solve_contact(k, m, at_pressure(m, p)).friction.static_friction_coefficient; };
+  auto mu = [&](ContactModelKind k, double p) {
+    return solve_contact(k, m, at_pressure(m, p)).friction.static_friction_coefficient;
+  };
   EXPECT_GT(mu(ContactModelKind::statistical, 3e3), mu(ContactModelKind::statistical, 1e4));
   EXPECT_LT(mu(ContactModelKind::deterministic, 3e3), mu(ContactModelKind::deterministic, 1e4));
 }

@@ -14,7 +14,7 @@ using friction_law::InputError;
 
 namespace {
 
-constexpr double phi = 1.0 / 6.4e7;  // SLS instantaneous compliance [1/Pa]
+constexpr double phi = 1.0 / 6.4e7; // SLS instantaneous compliance [1/Pa]
 
 // Elliptic paraboloid caps z = top − (x−x0)²/(2Rx) − (y−y0)²/(2Ry), the highest cap wins.
 struct Cap {
@@ -42,7 +42,7 @@ double cut_below_top(const HeightMap& m, double delta) {
 } // namespace
 
 TEST(DeterministicContact, SingleParaboloidHasItsOwnRadius) {
-  const double r = 1e-3, dx = 1e-6, delta = 1.8e-6;  // overlap radius sqrt(2 R δ) = 60 cells
+  const double r = 1e-3, dx = 1e-6, delta = 1.8e-6; // overlap radius sqrt(2 R δ) = 60 cells
   const HeightMap m = caps(201, dx, {{100e-6, 100e-6, r, r, 0.0}});
   const auto c = deterministic_contact_at_separation(m, cut_below_top(m, delta), phi);
   ASSERT_EQ(c.asperities.size(), 1u);
@@ -60,16 +60,16 @@ TEST(DeterministicContact, SingleParaboloidHasItsOwnRadius) {
 }
 
 TEST(DeterministicContact, EllipticParaboloidGivesBothRadiiAndTheEllipticity) {
-  const double rx = 2e-3, ry = 0.5e-3, dx = 1e-6, delta = 0.9e-6;  // semi-axes 60 and 30 cells
+  const double rx = 2e-3, ry = 0.5e-3, dx = 1e-6, delta = 0.9e-6; // semi-axes 60 and 30 cells
   const HeightMap m = caps(201, dx, {{100e-6, 100e-6, rx, ry, 0.0}});
   const auto c = deterministic_contact_at_separation(m, cut_below_top(m, delta), phi);
   ASSERT_EQ(c.asperities.size(), 1u);
   const auto& e = c.asperities[0];
-  EXPECT_NEAR(e.ellipticity, std::sqrt(ry / rx), 0.01);  // λ = L_y/L_x = sqrt(R_y/R_x)
-  EXPECT_NEAR(e.radius_x / rx, 1.0, 0.02);                // eq. A.1
-  EXPECT_NEAR(e.radius_y / ry, 1.0, 0.02);                // eq. A.2
+  EXPECT_NEAR(e.ellipticity, std::sqrt(ry / rx), 0.01); // λ = L_y/L_x = sqrt(R_y/R_x)
+  EXPECT_NEAR(e.radius_x / rx, 1.0, 0.02);              // eq. A.1
+  EXPECT_NEAR(e.radius_y / ry, 1.0, 0.02);              // eq. A.2
   EXPECT_NEAR(e.equivalent_radius / std::sqrt(rx * ry), 1.0, 0.02);
-  EXPECT_NEAR(e.indentation / delta, 1.0, 0.02);          // eq. A.3
+  EXPECT_NEAR(e.indentation / delta, 1.0, 0.02); // eq. A.3
 }
 
 TEST(DeterministicContact, TwoBumpsMergeIntoOneEquivalentAsperityAsTheFlatComesDown) {
@@ -82,8 +82,8 @@ TEST(DeterministicContact, TwoBumpsMergeIntoOneEquivalentAsperityAsTheFlatComesD
   ASSERT_EQ(after.asperities.size(), 1u);
   const auto& e = after.asperities[0];
   EXPECT_NEAR(e.centroid_x, 100e-6, 0.05e-6);
-  EXPECT_GT(e.radius_x, 2.0 * r);  // the merged spot is long along x ...
-  EXPECT_LT(e.ellipticity, 0.8);   // ... and narrow along y
+  EXPECT_GT(e.radius_x, 2.0 * r); // the merged spot is long along x ...
+  EXPECT_LT(e.ellipticity, 0.8);  // ... and narrow along y
   // The load of an equivalent asperity goes as V/sqrt(A): merging loses load (1/sqrt 2 for two
   // equal circles), so the total load drops at the merge although the flat came down.
   const auto just_before = deterministic_contact_at_separation(m, cut_below_top(m, 0.79e-6), phi);

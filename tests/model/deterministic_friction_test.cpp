@@ -12,7 +12,7 @@ using friction_law::InputError;
 
 namespace {
 
-MultiAsperityFrictionInputs table_5_5() { return {}; }  // SLS of Table 5.4, layer and c of Table 5.5
+MultiAsperityFrictionInputs table_5_5() { return {}; } // SLS of Table 5.4, layer and c of Table 5.5
 
 // A spherical cap of radius r on a fine grid.
 HeightMap cap(double r) {
@@ -65,11 +65,11 @@ TEST(DeterministicFriction, TheCurveRisesFromZeroToTheSumOfTheSpotForces) {
   const auto f = solve_multi_asperity_friction(spots, in);
   double sum = 0.0;
   for (const auto& s : f.spots) sum += s.multiplicity * s.static_friction_force;
-  EXPECT_NEAR(f.static_friction_force, sum, 1e-12 * sum);  // held at sliding: F_st,max = Σ F_s,i
+  EXPECT_NEAR(f.static_friction_force, sum, 1e-12 * sum); // held at sliding: F_st,max = Σ F_s,i
   EXPECT_NEAR(f.total_normal_load, 1e-3 + 6e-4 + 4e-3, 1e-15);
   ASSERT_EQ(f.curve.size(), 60u);
   EXPECT_EQ(f.curve.front().stick_force + f.curve.front().slip_force, 0.0);
-  EXPECT_EQ(f.curve.back().stick_force, 0.0);  // eq. 5.13: every spot slides at δ_lg
+  EXPECT_EQ(f.curve.back().stick_force, 0.0); // eq. 5.13: every spot slides at δ_lg
   EXPECT_NEAR(f.curve.back().slip_force, f.static_friction_force, 1e-12 * sum);
   EXPECT_NEAR(f.curve.back().sliding_spots, 5.0, 1e-12);
   EXPECT_GE(f.peak_tangential_load, f.static_friction_force);
@@ -81,7 +81,8 @@ TEST(DeterministicFriction, PartialSlipLoadMeetsTheSlidingForceAtTheSlidingTime)
   const auto in = table_5_5();
   const SpotFriction s = spot_friction({1e-3, 1e-3}, in);
   ASSERT_FALSE(s.sliding_at_start);
-  EXPECT_NEAR(spot_tangential_load(s, in, s.t_max * (1 - 1e-9)) / s.static_friction_force, 1.0, 1e-6);  // eq. 5.17 → 5.16
+  EXPECT_NEAR(spot_tangential_load(s, in, s.t_max * (1 - 1e-9)) / s.static_friction_force, 1.0,
+              1e-6); // eq. 5.17 → 5.16
   EXPECT_NEAR(spot_tangential_load(s, in, 2 * s.t_max), s.static_friction_force, 0.0);
   EXPECT_LT(spot_tangential_load(s, in, 0.3 * s.t_max), s.static_friction_force);
   // Eq. 5.16 read with the current δ_t keeps growing after sliding.
@@ -102,7 +103,7 @@ TEST(DeterministicFriction, LargerRadiusAndLoadSlideLaterAndCarryMore) {
 
 TEST(DeterministicFriction, ATinySpotSlidesAtOnceAndCarriesNothing) {
   const auto in = table_5_5();
-  const auto s = spot_friction({1e-7, 1e-9}, in);  // contact radius far below h g3-limit of eq. 4.61
+  const auto s = spot_friction({1e-7, 1e-9}, in); // contact radius far below h g3-limit of eq. 4.61
   EXPECT_TRUE(s.sliding_at_start);
   EXPECT_EQ(s.static_friction_force, 0.0);
   EXPECT_EQ(spot_tangential_load(s, in, 1.0), 0.0);

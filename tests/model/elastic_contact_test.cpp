@@ -39,7 +39,7 @@ TEST(Jkr, TendsToHertzAsWorkOfAdhesionVanishes) {
     const auto jkr = jkr_contact(r, f, e, w);
     const double excess = jkr.contact_radius - hertz.contact_radius;
     EXPECT_GE(excess, 0.0);
-    EXPECT_LT(excess, previous);  // the excess over Hertz shrinks with W12
+    EXPECT_LT(excess, previous); // the excess over Hertz shrinks with W12
     previous = excess;
   }
   const auto jkr0 = jkr_contact(r, f, e, 0.0);

@@ -14,7 +14,7 @@ using std::numbers::pi;
 
 namespace {
 
-constexpr double e_star = 18e6;  // E = 13.5 MPa, ν = 0.5
+constexpr double e_star = 18e6; // E = 13.5 MPa, ν = 0.5
 
 // 128 µm square, R_q = 0.75 µm (R_a ≈ 0.6 µm), exponential ACF with β = 4 Δx: the sweep's family.
 HeightMap forming_surface() { return generate_exponential_surface({128, 128, 1e-6, 1e-6, 0.75e-6, 4e-6, 4e-6, 11}); }
@@ -36,7 +36,7 @@ double closed_form_force(double a, double phi, const MultiAsperityFrictionInputs
   return in.displacement_rate * eta2 * pi * a * a / (2.0 * h) * (1.0 - a_star / a);
 }
 
-std::vector<double> pressures() {  // 1e3 to 1e8 Pa, half a decade apart
+std::vector<double> pressures() { // 1e3 to 1e8 Pa, half a decade apart
   std::vector<double> p;
   for (int k = 0; k <= 10; ++k) p.push_back(1e3 * std::pow(10.0, 0.5 * k));
   return p;
@@ -70,10 +70,11 @@ TEST(FullContact, BemShearStrengthReachesTheLayerLimit) {
   ASSERT_GT(r.area_fraction, 0.999);
   const double expected = closed_form_force(std::sqrt(area / pi), 2.0 / e_star, in.friction) / area;
   EXPECT_NEAR(r.friction.static_friction_force / area / expected, 1.0, 2e-3);
-  EXPECT_NEAR(expected, in.friction.displacement_rate * in.friction.layer.viscosity / (2.0 * in.friction.layer.thickness),
+  EXPECT_NEAR(expected,
+              in.friction.displacement_rate * in.friction.layer.viscosity / (2.0 * in.friction.layer.thickness),
               1e-3 * expected);
   EXPECT_TRUE(r.validity.friction_force);
-  EXPECT_FALSE(r.validity.limiting_displacement);  // δ_l = c t_s of a map-sized spot
+  EXPECT_FALSE(r.validity.limiting_displacement); // δ_l = c t_s of a map-sized spot
 }
 
 // From 1e3 to 1e8 Pa the BEM model gives finite, continuous F_s: it never falls as p_n rises and
@@ -107,7 +108,7 @@ TEST(FullContact, CreepingSpotsShareTheNominalAreaInFullContact) {
   bool capped = false;
   for (double p : {1e6, 3e6, 1e7, 3e7, 1e8}) {
     ContactInputs in = elastic_at_pressure(m, p);
-    in.friction.material = ViscoelasticMaterial::standard_linear_solid(9e6, 1e8, 1e9);  // Table 7.1, E = 13.5 MPa
+    in.friction.material = ViscoelasticMaterial::standard_linear_solid(9e6, 1e8, 1e9); // Table 7.1, E = 13.5 MPa
     const ContactResult r = solve_contact(ContactModelKind::bem, m, in);
     EXPECT_TRUE(r.validity.friction_force) << p;
     EXPECT_LE(r.validity.sliding_area_fraction, 1.0) << p;
@@ -115,7 +116,8 @@ TEST(FullContact, CreepingSpotsShareTheNominalAreaInFullContact) {
     previous = r.friction.static_friction_force;
     capped = capped || r.validity.creep_area_cap < 1.0;
     if (p == 1e8) {
-      const double limit = in.friction.displacement_rate * in.friction.layer.viscosity / (2.0 * in.friction.layer.thickness);
+      const double limit =
+          in.friction.displacement_rate * in.friction.layer.viscosity / (2.0 * in.friction.layer.thickness);
       EXPECT_NEAR(r.friction.static_friction_force / area / limit, 1.0, 2e-3);
       EXPECT_LT(r.validity.creep_area_cap, 1.0);
     }

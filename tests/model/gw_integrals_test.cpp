@@ -36,7 +36,7 @@ TEST(GwIntegrals, DerivativeIdentity) {
 TEST(GwIntegrals, ZerothIsTheGaussianTail) {
   EXPECT_DOUBLE_EQ(gw_integral(0.0, 0.0), 0.5);
   EXPECT_NEAR(gw_integral(0.0, -8.0), 1.0, 1e-14);
-  EXPECT_GT(gw_integral(1.5, 8.0), 0.0);  // deep tail still positive and finite
+  EXPECT_GT(gw_integral(1.5, 8.0), 0.0); // deep tail still positive and finite
   EXPECT_LT(gw_integral(1.5, 8.0), 1e-15);
 }
 

@@ -30,7 +30,7 @@ std::string error_of(Reader reader, const std::string& bytes) {
 std::string gsf(const std::string& header_lines, std::size_t values) {
   std::string text = "Gwyddion Simple Field 1.0\n" + header_lines;
   text.append(4 - text.size() % 4, '\0');
-  text.append(4 * values, '\0');  // float32 zeros
+  text.append(4 * values, '\0'); // float32 zeros
   return text;
 }
 
@@ -39,7 +39,8 @@ std::string gsf(const std::string& header_lines, std::size_t values) {
 TEST(HeightMapHostile, XyzCoordinatesNearTheLargestDoubleAreRefused) {
   const std::string e = error_of(Reader::xyz, "-1e308 0 1\n1e308 0 1\n-1e308 1 1\n1e308 1 1\n");
   EXPECT_NE(e.find("h.xyz: x coordinates from -1e+308 to 1e+308 m span more than the largest double"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   // Half the range fits, but three columns of it do not: nx * dx must stay finite too.
   const std::string wide = error_of(Reader::xyz, "-8e307 0 1\n0 0 1\n8e307 0 1\n-8e307 1 1\n0 1 1\n8e307 1 1\n");
   EXPECT_NE(wide.find("overflows a double"), std::string::npos) << wide;
@@ -48,7 +49,8 @@ TEST(HeightMapHostile, XyzCoordinatesNearTheLargestDoubleAreRefused) {
 TEST(HeightMapHostile, ControlCharactersInMetadataNameTheLine) {
   const std::string cr = std::string("# dx = 1e-6 m\n# dy = 1e-6 m\n# meta.note = a\rb\n1 2\n3 4\n");
   EXPECT_NE(error_of(Reader::ascii, cr).find("h.txt:3: the value of 'meta.note' holds a carriage return"),
-            std::string::npos) << error_of(Reader::ascii, cr);
+            std::string::npos)
+      << error_of(Reader::ascii, cr);
   const std::string nul = std::string("# meta.note = a") + '\0' + "b\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n";
   EXPECT_NE(error_of(Reader::xyz, nul).find("h.xyz:1: the value of 'meta.note'"), std::string::npos)
       << error_of(Reader::xyz, nul);

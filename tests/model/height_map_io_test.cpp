@@ -73,7 +73,7 @@ std::string gsf_bytes(const std::string& header_lines, const std::vector<float>&
 
 TEST_F(HeightMapIo, AsciiRoundTripIsExactIncludingMetadata) {
   HeightMap m = sample_map(7, 5);
-  m(3, 2) = 1.234567890123456789e-7;  // needs all 17 digits
+  m(3, 2) = 1.234567890123456789e-7; // needs all 17 digits
   write_height_map(m, file("a.txt"));
   const HeightMap r = read_height_map(file("a.txt"));
   expect_same_grid(m, r, 0.0);
@@ -89,7 +89,7 @@ TEST_F(HeightMapIo, AsciiHeaderUnitsConvertToMetres) {
   EXPECT_EQ(r.ny(), 2u);
   EXPECT_DOUBLE_EQ(r.dx(), 0.5e-6);
   EXPECT_DOUBLE_EQ(r.dy(), 2e-6);
-  EXPECT_DOUBLE_EQ(r(2, 1), 6e-9);  // row j = y index j
+  EXPECT_DOUBLE_EQ(r(2, 1), 6e-9); // row j = y index j
 }
 
 TEST_F(HeightMapIo, XyzRoundTripAndShuffledInput) {
@@ -132,7 +132,7 @@ TEST_F(HeightMapIo, GsfReaderHonoursUnitsOffsetsAndTitle) {
   const HeightMap r = read_height_map(file("h.gsf"));
   EXPECT_EQ(r.nx(), 2u);
   EXPECT_EQ(r.ny(), 3u);
-  EXPECT_DOUBLE_EQ(r.dx(), 2e-6);  // XReal/XRes
+  EXPECT_DOUBLE_EQ(r.dx(), 2e-6); // XReal/XRes
   EXPECT_DOUBLE_EQ(r.dy(), 3e-6);
   EXPECT_DOUBLE_EQ(r(1, 2), 6e-9);
   EXPECT_DOUBLE_EQ(*r.metadata_number("x_offset"), 1.5e-6);
@@ -148,7 +148,7 @@ TEST_F(HeightMapIo, TruncatedGsfDataIsReported) {
   EXPECT_NE(e.find("t.gsf"), std::string::npos) << e;
   EXPECT_NE(e.find("truncated GSF data"), std::string::npos) << e;
   EXPECT_NE(e.find("64 bytes"), std::string::npos) << e;
-  write_text("n.gsf", "Gwyddion Simple Field 1.0\nXRes = 4\n");  // cut inside the header
+  write_text("n.gsf", "Gwyddion Simple Field 1.0\nXRes = 4\n"); // cut inside the header
   EXPECT_NE(error_of(file("n.gsf")).find("no NUL byte"), std::string::npos);
 }
 
@@ -159,7 +159,8 @@ TEST_F(HeightMapIo, GsfMissingOrBadKeysAreReported) {
   EXPECT_NE(error_of(file("b.gsf")).find("b.gsf:2: XRes = 'two'"), std::string::npos) << error_of(file("b.gsf"));
   write_text("w.gsf", "Gwyddion Simple Field 2.0\n" + std::string(2, '\0'));
   EXPECT_NE(error_of(file("w.gsf")).find("w.gsf:1: not a Gwyddion Simple Field file"), std::string::npos);
-  write_text("u.gsf", gsf_bytes("XRes = 2\nYRes = 2\nXReal = 1\nYReal = 1\nZUnits = furlong\n", std::vector<float>(4, 0.0f)));
+  write_text("u.gsf",
+             gsf_bytes("XRes = 2\nYRes = 2\nXReal = 1\nYReal = 1\nZUnits = furlong\n", std::vector<float>(4, 0.0f)));
   EXPECT_NE(error_of(file("u.gsf")).find("unknown ZUnits 'furlong'"), std::string::npos) << error_of(file("u.gsf"));
 }
 
@@ -196,11 +197,11 @@ TEST_F(HeightMapIo, MalformedAsciiFilesAreReportedWithLine) {
 TEST_F(HeightMapIo, WritesAtomicallyAndRejectsUnknownExtensions) {
   const HeightMap m = sample_map(4, 4);
   write_text("a.gsf", "old content");
-  write_height_map(m, file("a.gsf"));  // replaces the old file
+  write_height_map(m, file("a.gsf")); // replaces the old file
   EXPECT_EQ(read_height_map(file("a.gsf")).heights()[0], m.heights()[0]);
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
-  EXPECT_EQ(entries, 1u);  // no temporary file left behind
+  EXPECT_EQ(entries, 1u); // no temporary file left behind
   EXPECT_THROW(write_height_map(m, file("no-such-dir/a.gsf")), HeightMapFileError);
   EXPECT_FALSE(fs::exists(file("no-such-dir")));
   EXPECT_THROW(write_height_map(m, file("a.png")), HeightMapFileError);

@@ -61,7 +61,7 @@ TEST(Mindlin, DisplacementRisesMonotonicallyAndConcavelyToTheLimit) {
   for (int i = 1; i <= 100; ++i) {
     const double d = tangential_displacement(a, limit * i / 100.0, limit, compliance, nu);
     EXPECT_GT(d, previous);
-    EXPECT_GE(d - previous, previous_step * (1.0 - 1e-9) - 1e-30);  // slope grows: softening toward sliding
+    EXPECT_GE(d - previous, previous_step * (1.0 - 1e-9) - 1e-30); // slope grows: softening toward sliding
     previous_step = d - previous;
     previous = d;
   }

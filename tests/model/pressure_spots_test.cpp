@@ -1,7 +1,7 @@
 // Spots of a pressure field (the BEM route, Fig. 5.19): load, area and the Hertz radius
 // R = 8 a³ / (3 F φ) of each connected region with p > 0.
-#include "friction_law/model/pressure_spots.hpp"
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/model/pressure_spots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ TEST(PressureSpots, HertzianSpotsGiveBackTheirLoadAndRadius) {
   const std::size_t n = 256;
   const double dx = 0.25e-6, phi = 1.0 / 6.4e7;
   std::vector<double> p(n * n, 0.0);
-  add_hertz(p, n, dx, 16e-6, 32e-6, 1e-3, 2e-4, phi);   // a ≈ 10.5 µm, 42 cells
-  add_hertz(p, n, dx, 46e-6, 32e-6, 3e-4, 1e-4, phi);   // a ≈ 5.6 µm
+  add_hertz(p, n, dx, 16e-6, 32e-6, 1e-3, 2e-4, phi); // a ≈ 10.5 µm, 42 cells
+  add_hertz(p, n, dx, 46e-6, 32e-6, 3e-4, 1e-4, phi); // a ≈ 5.6 µm
   const PressureSpots s = spots_from_pressure({n, n, dx, dx, p}, phi);
   ASSERT_EQ(s.spots.size(), 2u);
   const double expected_r[] = {1e-3, 3e-4}, expected_f[] = {2e-4, 1e-4};

@@ -1,8 +1,8 @@
 // Multi-branch Prony fit (NNLS on a fixed grid of relaxation times) and the Maxwell → Kelvin
 // interconversion behind it.
-#include "friction_law/model/prony_fit.hpp"
 #include "friction_law/model/input_error.hpp"
 #include "friction_law/model/nonnegative_least_squares.hpp"
+#include "friction_law/model/prony_fit.hpp"
 #include "friction_law/model/relaxation_series.hpp"
 #include "relaxation_synthetic.hpp"
 
@@ -34,7 +34,8 @@ TEST(RelaxationSeries, InvertsTheInterconversionOfViscoelasticMaterial) {
   const std::array<KelvinBranch, 3> kelvin{{{2e-9, 0.5}, {4e-9, 7.0}, {1e-9, 80.0}}};
   const auto original = ViscoelasticMaterial::prony(1.0 / 6.4e7, kelvin);
   const auto rebuilt = material_from_relaxation_series(original.relaxed_modulus(), original.maxwell_branches());
-  EXPECT_NEAR(rebuilt.instantaneous_compliance(), original.instantaneous_compliance(), 1e-12 * original.instantaneous_compliance());
+  EXPECT_NEAR(rebuilt.instantaneous_compliance(), original.instantaneous_compliance(),
+              1e-12 * original.instantaneous_compliance());
   ASSERT_EQ(rebuilt.kelvin_branches().size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& a = rebuilt.kelvin_branches()[i];
@@ -46,11 +47,11 @@ TEST(RelaxationSeries, InvertsTheInterconversionOfViscoelasticMaterial) {
 
 TEST(RelaxationSeries, SlsRelaxationGivesTheSlsBack) {
   const double g1 = 6.43e7, g2 = 2.34e8, eta = 1.49e9;
-  const MaxwellBranch b{g1 * g1 / (g1 + g2), eta / (g1 + g2)};  // eq. 4.15
+  const MaxwellBranch b{g1 * g1 / (g1 + g2), eta / (g1 + g2)}; // eq. 4.15
   const auto m = material_from_relaxation_series(g1 * g2 / (g1 + g2), std::span<const MaxwellBranch>(&b, 1));
   EXPECT_NEAR(m.creep_compliance(0.0), 1.0 / g1, 1e-12 / g1);
   EXPECT_NEAR(m.kelvin_branches()[0].compliance, 1.0 / g2, 1e-9 / g2);
-  EXPECT_NEAR(m.kelvin_branches()[0].retardation_time, eta / g2, 1e-9 * eta / g2);  // T2 = η/g2, eq. 4.14
+  EXPECT_NEAR(m.kelvin_branches()[0].retardation_time, eta / g2, 1e-9 * eta / g2); // T2 = η/g2, eq. 4.14
   EXPECT_THROW(material_from_relaxation_series(0.0, std::span<const MaxwellBranch>(&b, 1)), InputError);
 }
 
@@ -59,12 +60,12 @@ TEST(PronyFit, RecoversASeriesOnTheGrid) {
   PronyFitOptions o;
   o.branches = 3;
   o.tau_min = 1.0;
-  o.tau_max = 100.0;  // grid 1, 10, 100 s
+  o.tau_max = 100.0; // grid 1, 10, 100 s
   const std::array<MaxwellBranch, 2> truth{{{8e6, 1.0}, {4e6, 100.0}}};
   const auto m = material_from_relaxation_series(5e7, truth);
   const PronyFit f = fit_prony_series(sample_material(m, 0.25, 300.0), o);
   EXPECT_NEAR(f.relaxed_modulus, 5e7, 1e-6 * 5e7);
-  ASSERT_EQ(f.branches.size(), 2u);  // the 10 s branch is not in the data: NNLS leaves it at zero
+  ASSERT_EQ(f.branches.size(), 2u); // the 10 s branch is not in the data: NNLS leaves it at zero
   EXPECT_NEAR(f.branches[0].modulus, 8e6, 1e-6 * 8e6);
   EXPECT_NEAR(f.branches[1].modulus, 4e6, 1e-6 * 4e6);
   EXPECT_LT(f.relative_rms, 1e-9);
@@ -107,6 +108,6 @@ TEST(PronyFit, RejectsBadOptions) {
   o.tau_min = -1.0;
   EXPECT_THROW(fit_prony_series(curve, o), InputError);
   o = {};
-  o.t_max = 1.0;  // 5 samples for 9 unknowns (E_inf and 8 branches)
+  o.t_max = 1.0; // 5 samples for 9 unknowns (E_inf and 8 branches)
   EXPECT_THROW(fit_prony_series(curve, o), InputError);
 }

@@ -1,6 +1,6 @@
 // Reading relaxation curves: units at the edge, clear errors naming file and line.
-#include "friction_law/model/relaxation_curve.hpp"
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/model/relaxation_curve.hpp"
 #include "relaxation_synthetic.hpp"
 
 #include <gtest/gtest.h>
@@ -49,9 +49,9 @@ TEST(RelaxationCsv, ConvertsHeaderDeclaredUnitsToSi) {
   const auto c = parse("time_min,psi_N/mm^2\n1,64.3\n");
   EXPECT_DOUBLE_EQ(c.time[0], 60.0);
   EXPECT_DOUBLE_EQ(c.modulus[0], 64.3e6);
-  const auto d = parse("time,relaxation_modulus\n1,64.3e6\n");  // no unit declared: SI
+  const auto d = parse("time,relaxation_modulus\n1,64.3e6\n"); // no unit declared: SI
   EXPECT_DOUBLE_EQ(d.modulus[0], 64.3e6);
-  const auto e = parse("t (s),psi(t)_MPa\n1,64.3\n");  // a bracket inside the name is not a unit
+  const auto e = parse("t (s),psi(t)_MPa\n1,64.3\n"); // a bracket inside the name is not a unit
   EXPECT_DOUBLE_EQ(e.modulus[0], 64.3e6);
 }
 
@@ -109,9 +109,9 @@ TEST(SyntheticData, FileMatchesGenerator) {
   std::stringstream actual;
   actual << in.rdbuf();
   EXPECT_TRUE(actual.str() == expected.str()) << path << " differs from synthetic::write_csv (" << actual.str().size()
-                                             << " vs " << expected.str().size() << " bytes)";
+                                              << " vs " << expected.str().size() << " bytes)";
   const auto curve = read_relaxation_csv(std::filesystem::path(path));
   const auto generated = synthetic::make_curve();
   ASSERT_EQ(curve.size(), generated.size());
-  for (std::size_t i = 0; i < curve.size(); ++i) EXPECT_NEAR(curve.modulus[i], generated.modulus[i], 1.0);  // 1e-6 MPa
+  for (std::size_t i = 0; i < curve.size(); ++i) EXPECT_NEAR(curve.modulus[i], generated.modulus[i], 1.0); // 1e-6 MPa
 }

@@ -1,6 +1,6 @@
 // SLS fit of eq. 4.15 to relaxation curves (thesis §4.2.1, Table 4.2).
-#include "friction_law/model/relaxation_fit.hpp"
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/model/relaxation_fit.hpp"
 #include "relaxation_synthetic.hpp"
 
 #include <gtest/gtest.h>
@@ -68,8 +68,8 @@ TEST(RelaxationFit, NoiseFreeRecoveryOverAWideParameterRange) {
 // 0.6 % (η1) for both windows. The tolerances, 0.3 %, 1 % and 3 %, are about five standard errors;
 // the actual errors must also lie within four of the reported standard errors.
 TEST(RelaxationFit, NoisySyntheticCsvRecoversTable42WithinTheNoise) {
-  const auto curve = friction_law::model::read_relaxation_csv(
-      std::filesystem::path(TEST_DATA_DIR) / "relaxation_pu95_synthetic.csv");
+  const auto curve =
+      friction_law::model::read_relaxation_csv(std::filesystem::path(TEST_DATA_DIR) / "relaxation_pu95_synthetic.csv");
   for (double t_max : {30.0, 180.0}) {
     const SlsFit f = fit_standard_linear_solid(curve, window(t_max));
     EXPECT_TRUE(f.converged) << f.status;
@@ -81,7 +81,7 @@ TEST(RelaxationFit, NoisySyntheticCsvRecoversTable42WithinTheNoise) {
     EXPECT_LT(rel_err(f.eta1, synthetic::eta1), 4.0 * f.relative_std_error[2]);
     // A correct model leaves only the noise: RMS residual ≈ σ·sqrt((n − 3)/n).
     EXPECT_NEAR(f.rms_residual, synthetic::noise_sigma, 0.1 * synthetic::noise_sigma);
-    EXPECT_GT(f.r_squared, 0.99);  // < 1 mostly because the flat tail carries noise but little variance
+    EXPECT_GT(f.r_squared, 0.99); // < 1 mostly because the flat tail carries noise but little variance
   }
 }
 
@@ -96,7 +96,7 @@ TEST(RelaxationFit, ShortWindowsAndLateStartsStayConsistent) {
   EXPECT_LT(rel_err(noisy.g2, synthetic::g2), 4.0 * noisy.relative_std_error[1]);
   EXPECT_LT(rel_err(noisy.eta1, synthetic::eta1), 4.0 * noisy.relative_std_error[2]);
   RelaxationCurve late = synthetic::make_curve(0.0);
-  late.time.erase(late.time.begin(), late.time.begin() + 12);  // drop t < 3 s
+  late.time.erase(late.time.begin(), late.time.begin() + 12); // drop t < 3 s
   late.modulus.erase(late.modulus.begin(), late.modulus.begin() + 12);
   expect_parameters(fit_standard_linear_solid(late), synthetic::g1, synthetic::g2, synthetic::eta1, 1e-6);
 }
@@ -114,7 +114,7 @@ TEST(RelaxationFit, WindowChoiceReproducesTheTable42Trend) {
   EXPECT_GT(short_fit.g1, long_fit.g1);
   EXPECT_GT(short_fit.g2, long_fit.g2);
   EXPECT_LT(short_fit.eta1, long_fit.eta1);
-  EXPECT_GT(long_fit.rms_residual, 0.0);  // one SLS cannot fit two branches exactly
+  EXPECT_GT(long_fit.rms_residual, 0.0); // one SLS cannot fit two branches exactly
 }
 
 TEST(RelaxationFit, RelativeAndExplicitWeights) {
@@ -125,7 +125,7 @@ TEST(RelaxationFit, RelativeAndExplicitWeights) {
 
   RelaxationFitOptions every_other;
   every_other.weights.assign(curve.size(), 1.0);
-  for (std::size_t i = 1; i < curve.size(); i += 2) every_other.weights[i] = 0.0;  // zero weight drops a sample
+  for (std::size_t i = 1; i < curve.size(); i += 2) every_other.weights[i] = 0.0; // zero weight drops a sample
   const SlsFit f = fit_standard_linear_solid(curve, every_other);
   EXPECT_EQ(f.points_used, (curve.size() + 1) / 2);
   expect_parameters(f, synthetic::g1, synthetic::g2, synthetic::eta1, 1e-6);
@@ -141,7 +141,7 @@ TEST(RelaxationFit, FittedMaterialMatchesTheFittedCurve) {
 
 TEST(RelaxationFit, RejectsUnusableInput) {
   const auto curve = synthetic::make_curve(0.0);
-  EXPECT_THROW(fit_standard_linear_solid(curve, window(0.5)), InputError);  // 3 samples in the window
+  EXPECT_THROW(fit_standard_linear_solid(curve, window(0.5)), InputError); // 3 samples in the window
   EXPECT_THROW(fit_standard_linear_solid(curve, window(0.0)), InputError);
   EXPECT_THROW(fit_standard_linear_solid(curve, window(std::nan(""))), InputError);
   RelaxationFitOptions bad_weights;
@@ -151,7 +151,7 @@ TEST(RelaxationFit, RejectsUnusableInput) {
   EXPECT_THROW(fit_standard_linear_solid(curve, bad_weights), InputError);
 
   RelaxationCurve flat{{0, 1, 2, 3, 4}, {5e7, 5e7, 5e7, 5e7, 5e7}};
-  EXPECT_THROW(fit_standard_linear_solid(flat), InputError);  // no relaxation: not an SLS
+  EXPECT_THROW(fit_standard_linear_solid(flat), InputError); // no relaxation: not an SLS
   RelaxationCurve rising{{0, 1, 2, 3, 4}, {4e7, 4.5e7, 4.8e7, 4.9e7, 5e7}};
   EXPECT_THROW(fit_standard_linear_solid(rising), InputError);
   RelaxationCurve with_nan{{0, 1, 2, 3, 4}, {5e7, std::nan(""), 4e7, 3.9e7, 3.8e7}};

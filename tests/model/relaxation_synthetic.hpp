@@ -14,7 +14,7 @@
 
 namespace synthetic {
 
-inline constexpr double g1 = 6.43e7, g2 = 2.34e8, eta1 = 1.49e9;  // Table 4.2, t = 30 s
+inline constexpr double g1 = 6.43e7, g2 = 2.34e8, eta1 = 1.49e9; // Table 4.2, t = 30 s
 inline constexpr double dt = 0.25, t_end = 180.0;                // [s]
 inline constexpr double noise_amplitude = 0.15e6;                // [Pa], uniform in ±amplitude
 inline const double noise_sigma = noise_amplitude / std::sqrt(3.0);
@@ -29,7 +29,7 @@ public:
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
-  double uniform_pm1() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }  // [-1, 1)
+  double uniform_pm1() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; } // [-1, 1)
 
 private:
   std::uint64_t state_;
@@ -48,8 +48,8 @@ inline friction_law::model::RelaxationCurve make_curve(double amplitude = noise_
 }
 
 // ψ(t) of any material sampled every dt over [0, t_end], without noise.
-inline friction_law::model::RelaxationCurve sample_material(const friction_law::model::ViscoelasticMaterial& m, double dt,
-                                                            double t_end) {
+inline friction_law::model::RelaxationCurve sample_material(const friction_law::model::ViscoelasticMaterial& m,
+                                                            double dt, double t_end) {
   friction_law::model::RelaxationCurve c;
   for (int i = 0; i * dt <= t_end + 1e-12; ++i) {
     c.time.push_back(i * dt);

@@ -17,7 +17,7 @@ namespace {
 constexpr double beta = 343.4e-6, eta = 1.41e10, sigma = 0.016e-6, area = 6e-4;
 const auto sls = ViscoelasticMaterial::standard_linear_solid(6.4e7, 2.3e8, 1.5e9);
 
-StatisticalSurface wide_gaussian() {  // truncated far out, to compare with the untruncated closed forms
+StatisticalSurface wide_gaussian() { // truncated far out, to compare with the untruncated closed forms
   return {beta, eta, SummitHeights::gaussian(sigma, 12.0), area};
 }
 } // namespace

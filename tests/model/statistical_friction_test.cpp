@@ -13,7 +13,11 @@ const auto sls = ViscoelasticMaterial::standard_linear_solid(6.4e7, 2.3e8, 1.5e9
 
 // Table 5.1 with the Table 5.2 local law for β = 343 µm.
 StatisticalFrictionInputs table_5_1(double load = 20.0, double t = 2.0) {
-  return {gaussian_surface(343.4e-6, 1.41e10, 0.016e-6, 6e-4), sls, t, load, 0.5,
+  return {gaussian_surface(343.4e-6, 1.41e10, 0.016e-6, 6e-4),
+          sls,
+          t,
+          load,
+          0.5,
           LocalFriction::power_law({6.1e-4, -0.61})};
 }
 
@@ -64,7 +68,7 @@ TEST(StatisticalFriction, GlobalCoefficientFallsWithLoadFig53) {
   for (double load : {1.0, 5.0, 10.0, 20.0, 50.0}) {
     const auto r = solve_statistical_friction(table_5_1(load));
     EXPECT_LT(r.static_friction_coefficient, previous_mu) << load;
-    EXPECT_GT(r.static_friction_force, previous_fs) << load;  // Fig. 5.4
+    EXPECT_GT(r.static_friction_force, previous_fs) << load; // Fig. 5.4
     previous_mu = r.static_friction_coefficient;
     previous_fs = r.static_friction_force;
   }
@@ -72,7 +76,9 @@ TEST(StatisticalFriction, GlobalCoefficientFallsWithLoadFig53) {
 
 TEST(StatisticalFriction, RougherSurfacesGiveSmallerCoefficientFig55) {
   // Fig. 5.5: β and σ_s varied with η and β σ_s η fixed, local laws of Table 5.2.
-  struct Row { double beta, c, k; };
+  struct Row {
+    double beta, c, k;
+  };
   const Row rows[] = {{343e-6, 6.1e-4, -0.61}, {90e-6, 4.7e-4, -0.58}, {50e-6, 4.4e-4, -0.57}, {10e-6, 5.4e-4, -0.47}};
   double previous = INFINITY;
   for (const auto& row : rows) {
@@ -99,11 +105,11 @@ TEST(StatisticalFriction, DirectLocalFrictionAgreesWithItsFittedPowerLaw) {
   const auto a = solve_statistical_friction(direct);
   // Fit over the summit loads that carry the friction in this contact.
   const auto range = friction_carrying_summit_loads(direct);
-  EXPECT_LT(range.lowest, 20.0 / a.contact.n_contacts);  // the mean summit load lies inside
+  EXPECT_LT(range.lowest, 20.0 / a.contact.n_contacts); // the mean summit load lies inside
   EXPECT_GT(range.highest, 20.0 / a.contact.n_contacts);
   const auto fit = fit_local_power_law(direct);
-  EXPECT_LT(fit.max_relative_error, 0.15);  // the single-asperity law bends: 1/g3 matters at small loads
-  EXPECT_NEAR(fit.law.exponent, -0.61, 0.05);  // Table 5.2
+  EXPECT_LT(fit.max_relative_error, 0.15);    // the single-asperity law bends: 1/g3 matters at small loads
+  EXPECT_NEAR(fit.law.exponent, -0.61, 0.05); // Table 5.2
   auto fitted = table_5_1();
   fitted.local_friction = LocalFriction::power_law(fit.law);
   const auto b = solve_statistical_friction(fitted);

@@ -37,12 +37,12 @@ template <class F> HeightMap sampled(std::size_t nx, std::size_t ny, double dx, 
 TEST(SurfaceAnalysis, SinusoidHeightParameters) {
   const double a = 0.5e-6;
   const auto h = height_statistics(sinusoid(a, 32, 16, 1e-6));
-  EXPECT_NEAR(h.rq, a / std::sqrt(2.0), 1e-12 * a);  // exact for whole periods
+  EXPECT_NEAR(h.rq, a / std::sqrt(2.0), 1e-12 * a); // exact for whole periods
   // R_a = 2A/π in the continuum; 32 samples per period give cot(π/32)/16·A exactly (0.32 % lower).
   EXPECT_NEAR(h.ra, a / std::tan(pi / 32.0) / 16.0, 1e-12 * a);
   EXPECT_NEAR(h.ra, 2.0 * a / pi, 0.005 * h.ra);
   EXPECT_NEAR(h.skewness, 0.0, 1e-10);
-  EXPECT_NEAR(h.kurtosis, 1.5, 1e-10);  // ⟨sin⁴⟩/⟨sin²⟩² = (3/8)/(1/4)
+  EXPECT_NEAR(h.kurtosis, 1.5, 1e-10); // ⟨sin⁴⟩/⟨sin²⟩² = (3/8)/(1/4)
 }
 
 TEST(SurfaceAnalysis, SinusoidSpectralMomentsMatchClosedForm) {
@@ -56,7 +56,7 @@ TEST(SurfaceAnalysis, SinusoidSpectralMomentsMatchClosedForm) {
   EXPECT_NEAR(m.m4x, 8 * a * a * std::pow(s, 4) / std::pow(dx, 4), 0.005 * m.m4x);
   EXPECT_NEAR(m.m2x, a * a * q * q / 2, 0.005 * m.m2x);
   EXPECT_EQ(m.m2y, 0.0);
-  EXPECT_NEAR(m.m2, 0.5 * m.m2x, 1e-15);  // isotropic average of the two directions
+  EXPECT_NEAR(m.m2, 0.5 * m.m2x, 1e-15); // isotropic average of the two directions
   EXPECT_NEAR(m.m0, a * a / 2, 1e-12 * a * a);
   EXPECT_NEAR(m.alpha, m.m0 * m.m4 / (m.m2 * m.m2), 1e-12 * m.alpha);
 }
@@ -75,7 +75,7 @@ TEST(SurfaceAnalysis, ParaboloidBumpHasExactCurvature) {
   EXPECT_NEAR(summits[0].curvature_y, 1 / ry, 1e-9 / ry);
   const auto st = summit_statistics(m, summits);
   EXPECT_NEAR(st.radius, 1.0 / (0.5 * (1 / rx + 1 / ry)), 1e-9 * st.radius);
-  EXPECT_NEAR(st.mean_height, -mean_height(m), 1e-18);  // the apex z = 0, relative to the mean plane
+  EXPECT_NEAR(st.mean_height, -mean_height(m), 1e-18); // the apex z = 0, relative to the mean plane
   EXPECT_EQ(st.sigma, 0.0);
   EXPECT_DOUBLE_EQ(st.density, 1.0 / (19 * 19 * dx * dy));
 }
@@ -86,7 +86,7 @@ TEST(SurfaceAnalysis, EggCrateSummitDensityAndHeights) {
   const auto m = sampled(16 * 16 + 2, 16 * 16 + 2, dx, dx,
                          [&](double x, double y) { return a * std::cos(q * (x - dx)) * std::cos(q * (y - dx)); });
   const auto st = summit_statistics(m);
-  EXPECT_EQ(st.count, 2u * 16 * 16);  // the interior spans exactly 16 × 16 cells
+  EXPECT_EQ(st.count, 2u * 16 * 16); // the interior spans exactly 16 × 16 cells
   EXPECT_NEAR(st.density, 2.0 / (lambda * lambda), 1e-9 * st.density);
   EXPECT_NEAR(st.mean_height, a - mean_height(m), 1e-15);
   EXPECT_NEAR(st.sigma, 0.0, 1e-15);
@@ -141,7 +141,7 @@ TEST(SurfaceAnalysis, NayakPredictionsAreSelfConsistent) {
   const auto p = nayak_summit_prediction(mo);
   EXPECT_NEAR(p.mean_height, 1.5 * mo.m2 / mo.m4 * p.mean_curvature, 1e-12 * p.mean_height);
   EXPECT_NEAR(p.density, mo.m4 / (6 * pi * std::sqrt(3.0) * mo.m2), 1e-9 * p.density);
-  mo.m4 = 0.5 * mo.m2 * mo.m2 / mo.m0;  // α = 0.5 < 0.8968
+  mo.m4 = 0.5 * mo.m2 * mo.m2 / mo.m0; // α = 0.5 < 0.8968
   EXPECT_THROW(nayak_summit_prediction(mo), friction_law::InputError);
 }
 
@@ -157,7 +157,8 @@ TEST(FormRemoval, RemovesAnExactPlane) {
   HeightMap tilted = rough;
   for (std::size_t j = 0; j < tilted.ny(); ++j)
     for (std::size_t i = 0; i < tilted.nx(); ++i) tilted(i, j) += 3e-6 + 0.01 * i * 1e-6 - 0.02 * j * 1e-6;
-  const auto plane_only = remove_plane(sampled(30, 20, 1e-6, 1e-6, [](double x, double y) { return 1e-6 + 0.05 * x - 0.1 * y; }));
+  const auto plane_only =
+      remove_plane(sampled(30, 20, 1e-6, 1e-6, [](double x, double y) { return 1e-6 + 0.05 * x - 0.1 * y; }));
   for (double z : plane_only.heights()) EXPECT_NEAR(z, 0.0, 1e-18);
   // The sinusoid itself has zero mean and no tilt over whole periods along x, so it survives.
   const auto back = remove_plane(tilted);
@@ -172,16 +173,18 @@ TEST(FormRemoval, RemovesAnExactSphereUpOrDown) {
       return 2e-6 + sign * std::sqrt(r * r - std::pow(x - 40e-6, 2) - std::pow(y - 50e-6, 2));
     });
     const auto flat = remove_sphere(cap);
-    for (double z : flat.heights()) EXPECT_NEAR(z, 0.0, 1e-12);  // sag is ~0.4 µm
+    for (double z : flat.heights()) EXPECT_NEAR(z, 0.0, 1e-12); // sag is ~0.4 µm
     EXPECT_NEAR(*flat.metadata_number("form_radius"), r, 1e-6 * r);
   }
 }
 
 TEST(FormRemoval, RemovesACylinderAlongEitherAxis) {
   const double r = 2e-3, dx = 1e-6;
-  const auto along_x = sampled(50, 60, dx, dx, [&](double, double y) { return std::sqrt(r * r - std::pow(y - 20e-6, 2)); });
+  const auto along_x =
+      sampled(50, 60, dx, dx, [&](double, double y) { return std::sqrt(r * r - std::pow(y - 20e-6, 2)); });
   for (double z : remove_cylinder(along_x, CylinderAxis::x).heights()) EXPECT_NEAR(z, 0.0, 1e-12);
-  const auto along_y = sampled(60, 50, dx, dx, [&](double x, double) { return -std::sqrt(r * r - std::pow(x - 35e-6, 2)); });
+  const auto along_y =
+      sampled(60, 50, dx, dx, [&](double x, double) { return -std::sqrt(r * r - std::pow(x - 35e-6, 2)); });
   for (double z : remove_cylinder(along_y, CylinderAxis::y).heights()) EXPECT_NEAR(z, 0.0, 1e-12);
 }
 

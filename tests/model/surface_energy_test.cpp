@@ -12,7 +12,7 @@ namespace fm = friction_law::model;
 using friction_law::InputError;
 
 namespace {
-constexpr double mj = 1e-3;  // 1 mJ/m² in J/m²
+constexpr double mj = 1e-3; // 1 mJ/m² in J/m²
 double deg(double d) { return d * std::numbers::pi / 180.0; }
 const fm::Liquid& liquid(std::string_view name) {
   const fm::Liquid* l = fm::find_liquid(name);
@@ -44,10 +44,13 @@ std::array<fm::ContactAngleMeasurement, 3> measure(const fm::SurfaceEnergyCompon
 
 TEST(WorkOfAdhesion, GeometricMeanReproducesTable34) {
   // γ_S of Table 3.3 (FF = Fibroflex, Al = Al 2024 clean, steel clean) and W12 of Table 3.4.
-  struct Row { double g1, g2, w12; };
+  struct Row {
+    double g1, g2, w12;
+  };
   const std::array<Row, 5> rows{{{27, 47, 71}, {16, 47, 55}, {28, 47, 73}, {28, 55, 78}, {55, 47, 102}}};
   for (const auto& r : rows)
-    EXPECT_NEAR(fm::work_of_adhesion_geometric_mean(r.g1 * mj, r.g2 * mj), r.w12 * mj, 0.5 * mj) << r.g1 << " & " << r.g2;
+    EXPECT_NEAR(fm::work_of_adhesion_geometric_mean(r.g1 * mj, r.g2 * mj), r.w12 * mj, 0.5 * mj)
+        << r.g1 << " & " << r.g2;
   EXPECT_NEAR(fm::work_of_adhesion_geometric_mean(0.027, 0.047), 0.0712460525, 1e-10);
 }
 
@@ -70,7 +73,7 @@ TEST(WorkOfAdhesion, RejectsBadInput) {
   EXPECT_THROW(fm::work_of_adhesion_geometric_mean(-0.01, 0.03), InputError);
   EXPECT_THROW(fm::work_of_adhesion_geometric_mean(0.0, 0.03), InputError);
   EXPECT_THROW(fm::work_of_adhesion_geometric_mean(nan, 0.03), InputError);
-  EXPECT_THROW(fm::work_of_adhesion_dupre(0.02, 0.03, 0.06), InputError);  // W12 < 0
+  EXPECT_THROW(fm::work_of_adhesion_dupre(0.02, 0.03, 0.06), InputError); // W12 < 0
   EXPECT_THROW(fm::work_of_adhesion_dupre(0.02, 0.03, -0.001), InputError);
   EXPECT_THROW(fm::work_of_adhesion_young_dupre(0.0728, deg(181)), InputError);
 }
@@ -91,7 +94,7 @@ TEST(ReferenceLiquids, SixLiquidsInSiUnitsAndSelfConsistent) {
 }
 
 TEST(ReferenceLiquids, InconsistentLiquidIsRejected) {
-  fm::Liquid bad{"bad", 0.060, 0.030, 0.002, 0.040};  // components add up to 48.9 mJ/m², not 60
+  fm::Liquid bad{"bad", 0.060, 0.030, 0.002, 0.040}; // components add up to 48.9 mJ/m², not 60
   EXPECT_THROW(fm::validate_liquid(bad), InputError);
   bad.gamma_plus = -0.001;
   EXPECT_THROW(fm::validate_liquid(bad), InputError);
@@ -100,7 +103,10 @@ TEST(ReferenceLiquids, InconsistentLiquidIsRejected) {
 // ---- Chibowski (eq. 3.18) ---------------------------------------------------------------------------
 
 TEST(Chibowski, ReproducesTable33) {
-  struct Row { const char* material; double theta_a, theta_r, gamma_s; };
+  struct Row {
+    const char* material;
+    double theta_a, theta_r, gamma_s;
+  };
   // The last row prints θ_r as "2/" in the thesis text; θ_r = 27° reproduces its 37 mJ/m².
   const std::array<Row, 7> rows{{{"Fibroflex 80", 92, 56, 27},
                                  {"Fibroflex 90", 106, 52, 16},
@@ -138,7 +144,7 @@ TEST(Chibowski, RoundTripThetaGammaTheta) {
 }
 
 TEST(Chibowski, RejectsBadInput) {
-  EXPECT_THROW(fm::chibowski_solid_energy(deg(40), deg(50), 0.0728), InputError);  // θ_r > θ_a
+  EXPECT_THROW(fm::chibowski_solid_energy(deg(40), deg(50), 0.0728), InputError); // θ_r > θ_a
   EXPECT_THROW(fm::chibowski_solid_energy(deg(200), deg(50), 0.0728), InputError);
   EXPECT_THROW(fm::chibowski_solid_energy(deg(60), std::numeric_limits<double>::quiet_NaN(), 0.0728), InputError);
   EXPECT_THROW(fm::chibowski_solid_energy(deg(60), deg(30), 0.0), InputError);
@@ -162,7 +168,7 @@ TEST(EquationOfState, SolutionSatisfiesYoungsEquation) {
     for (double theta_deg : {5.0, 30.0, 63.0, 90.0, 120.0, 170.0}) {
       const double gs = fm::equation_of_state_solid_energy(deg(theta_deg), l.gamma);
       const double gsl = fm::equation_of_state_interfacial_energy(gs, l.gamma);
-      EXPECT_NEAR(l.gamma * std::cos(deg(theta_deg)), gs - gsl, 1e-14) << l.name << " " << theta_deg;  // eq. 3.10
+      EXPECT_NEAR(l.gamma * std::cos(deg(theta_deg)), gs - gsl, 1e-14) << l.name << " " << theta_deg; // eq. 3.10
       EXPECT_GT(gs, 0.0);
       EXPECT_LT(gs, l.gamma);
     }
@@ -186,17 +192,17 @@ TEST(EquationOfState, EnergyFallsAsTheAngleGrows) {
 }
 
 TEST(EquationOfState, RejectsBadInput) {
-  EXPECT_THROW(fm::equation_of_state_solid_energy(0.0, 0.0728), InputError);  // complete wetting: γ_S undefined
+  EXPECT_THROW(fm::equation_of_state_solid_energy(0.0, 0.0728), InputError); // complete wetting: γ_S undefined
   EXPECT_THROW(fm::equation_of_state_solid_energy(std::numbers::pi, 0.0728), InputError);
   EXPECT_THROW(fm::equation_of_state_solid_energy(deg(60), -0.0728), InputError);
-  EXPECT_THROW(fm::equation_of_state_contact_angle(0.080, 0.0728), InputError);  // γ_S > γ_L
+  EXPECT_THROW(fm::equation_of_state_contact_angle(0.080, 0.0728), InputError); // γ_S > γ_L
   EXPECT_THROW(fm::equation_of_state_contact_angle(0.0, 0.0728), InputError);
 }
 
 // ---- Surface tension components (eq. 3.14–3.17) ---------------------------------------------------------
 
 TEST(Components, RecoverSyntheticSolidWithEveryGoodTriad) {
-  const fm::SurfaceEnergyComponents solid{0.035, 0.0008, 0.022};  // a polar polymer-like solid
+  const fm::SurfaceEnergyComponents solid{0.035, 0.0008, 0.022}; // a polar polymer-like solid
   for (const auto& triad : good_triads) {
     const auto s = fm::solve_surface_energy_components(measure(solid, triad));
     EXPECT_NEAR(s.components.gamma_lw, solid.gamma_lw, 1e-12) << triad[0] << "-" << triad[2];
@@ -212,7 +218,7 @@ TEST(Components, RecoverSyntheticSolidWithEveryGoodTriad) {
 TEST(Components, RecoverLiquidsTreatedAsSolids) {
   // A liquid measured by liquids it does not dissolve in: its own components come back.
   const std::array<std::pair<const char*, std::array<const char*, 3>>, 4> cases{{
-      {"diiodomethane", {"diiodomethane", "water", "formamide"}},  // θ = 0 on itself
+      {"diiodomethane", {"diiodomethane", "water", "formamide"}}, // θ = 0 on itself
       {"ethylene-glycol", {"diiodomethane", "water", "glycerol"}},
       {"formamide", {"diiodomethane", "water", "glycerol"}},
       {"1-bromonaphthalene", {"1-bromonaphthalene", "water", "ethylene-glycol"}},
@@ -224,14 +230,13 @@ TEST(Components, RecoverLiquidsTreatedAsSolids) {
     EXPECT_NEAR(s.components.gamma_lw, l.gamma_lw, 1e-10) << name;
     EXPECT_NEAR(s.components.gamma_plus, l.gamma_plus, 1e-10) << name;
     EXPECT_NEAR(s.components.gamma_minus, l.gamma_minus, 1e-10) << name;
-    EXPECT_NEAR(s.gamma_s, l.gamma, 0.01 * mj) << name;  // table rounding of γ
+    EXPECT_NEAR(s.gamma_s, l.gamma, 0.01 * mj) << name; // table rounding of γ
   }
 }
 
 TEST(Components, RoundTripThetaGammaTheta) {
-  const std::array<fm::ContactAngleMeasurement, 3> m{{{liquid("1-bromonaphthalene"), deg(35)},
-                                                      {water(), deg(75)},
-                                                      {liquid("formamide"), deg(55)}}};
+  const std::array<fm::ContactAngleMeasurement, 3> m{
+      {{liquid("1-bromonaphthalene"), deg(35)}, {water(), deg(75)}, {liquid("formamide"), deg(55)}}};
   const auto s = fm::solve_surface_energy_components(m);
   for (const auto& mi : m) EXPECT_NEAR(fm::components_contact_angle(s.components, mi.liquid), mi.theta, 1e-10);
 }
@@ -243,7 +248,7 @@ TEST(Components, WarnsForATriadNotInTable32) {
   ASSERT_EQ(s.warnings.size(), 2u);
   EXPECT_NE(s.warnings[0].find("not one of Table 3.2"), std::string::npos);
   EXPECT_NE(s.warnings[1].find("ill-conditioned"), std::string::npos);
-  EXPECT_NEAR(s.components.gamma_lw, solid.gamma_lw, 1e-10);  // exact data still solve
+  EXPECT_NEAR(s.components.gamma_lw, solid.gamma_lw, 1e-10); // exact data still solve
 }
 
 TEST(Components, WarnsWhenARootComesOutNegative) {

@@ -43,7 +43,7 @@ constexpr double skewness_tolerance = 0.15, kurtosis_tolerance = 0.3;
 TEST(SurfaceGeneration, ExponentialSurfaceHasExactlyTheRequestedRq) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const auto h = height_statistics(generate_exponential_surface(isotropic(seed)));
-    EXPECT_NEAR(h.rq, 0.75e-6, 1e-12 * 0.75e-6);  // rescaled, not merely within 2 %
+    EXPECT_NEAR(h.rq, 0.75e-6, 1e-12 * 0.75e-6); // rescaled, not merely within 2 %
     EXPECT_NEAR(h.mean, 0.0, 1e-15);
     // Gaussian heights: R_a = sqrt(2/π) R_q; measured within 0.2 % for seeds 1–4.
     EXPECT_NEAR(h.ra / h.rq, std::sqrt(2.0 / std::numbers::pi), 0.01);
@@ -120,7 +120,7 @@ TEST(SurfaceGeneration, SelfAffineSurfaceIsReproducibleAndHasRequestedRq) {
   for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a.heights()[k], b.heights()[k]);
   const auto h = height_statistics(a);
   EXPECT_NEAR(h.rq, 0.4e-6, 1e-12 * 0.4e-6);
-  EXPECT_NEAR(h.skewness, 0.0, 0.3);  // few long-wavelength modes carry most of the variance here
+  EXPECT_NEAR(h.skewness, 0.0, 0.3); // few long-wavelength modes carry most of the variance here
   EXPECT_DOUBLE_EQ(*a.metadata_number("lambda_short_over_dx"), 8.0);
   EXPECT_DOUBLE_EQ(*a.metadata_number("lambda_long_over_dx"), 128.0);
   EXPECT_EQ(a.metadata().at("generator"), "self-affine");
@@ -145,7 +145,7 @@ TEST(SurfaceGeneration, InvalidSpecificationsNameTheParameter) {
   s.rq = -1e-6;
   EXPECT_THROW(generate_exponential_surface(s), InputError);
   s = isotropic(1);
-  s.beta_x = 300e-6;  // > nx·dx/2
+  s.beta_x = 300e-6; // > nx·dx/2
   try {
     generate_exponential_surface(s);
     FAIL() << "expected InputError";
@@ -156,7 +156,7 @@ TEST(SurfaceGeneration, InvalidSpecificationsNameTheParameter) {
   s.nx = 1;
   EXPECT_THROW(generate_exponential_surface(s), InputError);
   SelfAffineSurfaceSpec a;
-  a.lambda_short = 1.5e-6;  // below Nyquist (2Δx)
+  a.lambda_short = 1.5e-6; // below Nyquist (2Δx)
   EXPECT_THROW(generate_self_affine_surface(a), InputError);
   a = SelfAffineSurfaceSpec{};
   a.lambda_long = a.lambda_short;

@@ -18,7 +18,7 @@ const auto sls = ViscoelasticMaterial::standard_linear_solid(6.4e7, 2.3e8, 1.5e9
 TEST(ViscoelasticContact, NoCreepGivesHertzWithReducedModulusTwoOverPhi) {
   const auto elastic = ViscoelasticMaterial::elastic(6.4e7);
   const double r = 2e-3, f = 1.0;
-  const auto hertz = hertz_contact(r, f, 2.0 * 6.4e7);  // E* = 2/φ
+  const auto hertz = hertz_contact(r, f, 2.0 * 6.4e7); // E* = 2/φ
   for (double t : {0.0, 1.0, 100.0}) {
     const auto c = viscoelastic_contact_under_load(r, {f, 0.0}, elastic, t);
     EXPECT_NEAR(c.contact_radius, hertz.contact_radius, 1e-14);
@@ -62,7 +62,7 @@ TEST(RampedLoad, ShortRampTendsToStep) {
 TEST(RampedLoad, EffectiveComplianceEqualsHereditaryIntegralNumerically) {
   const double tr = 8.0, t = 3.0;
   const int n = 100000;
-  double integral = 0.0;  // (1/t_r) ∫_0^{t_r} φ(t + t_r − t') dt', midpoint rule
+  double integral = 0.0; // (1/t_r) ∫_0^{t_r} φ(t + t_r − t') dt', midpoint rule
   for (int i = 0; i < n; ++i) integral += sls.creep_compliance(t + tr - (i + 0.5) * tr / n);
   integral /= n;
   EXPECT_NEAR(effective_compliance(sls, tr, t), integral, 1e-9 * integral);
@@ -108,7 +108,7 @@ TEST(ViscoelasticJkr, ReducesToHertzWithoutAdhesion) {
 
 TEST(ViscoelasticJkr, LoadingWorkOfAdhesionIsReducedByKv) {
   const double kv = viscoelastic_adhesion_factor(sls);
-  EXPECT_NEAR(kv, 1.0 + 6.4e7 / 2.3e8, 1e-12);  // E0/E∞ for the SLS
+  EXPECT_NEAR(kv, 1.0 + 6.4e7 / 2.3e8, 1e-12); // E0/E∞ for the SLS
   EXPECT_NEAR(loading_work_of_adhesion({0.071, -1.0}, sls), 0.071 / kv, 1e-15);
   EXPECT_DOUBLE_EQ(loading_work_of_adhesion({0.071, 0.34}, sls), 0.34);
 }

@@ -60,11 +60,11 @@ bool group_close(std::initializer_list<double> a, std::initializer_list<double> 
 // The dissipation is tau . plastic slip, and the plastic slip a difference of slips that cancels
 // when the return nearly keeps a point in stick: its scale is the traction limit times the largest slip.
 bool dissipation_close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
-  const double slip_scale = std::max({std::abs(b.plastic_slip[0]), std::abs(b.plastic_slip[1]),
-                                      std::abs(b.state.elastic_slip[0]), std::abs(b.state.elastic_slip[1]),
-                                      std::abs(b.state.accumulated_slip)});
-  const double scale = std::max({std::abs(b.dissipation_increment), std::abs(b.state.dissipation),
-                                 std::abs(b.traction_limit) * slip_scale});
+  const double slip_scale =
+      std::max({std::abs(b.plastic_slip[0]), std::abs(b.plastic_slip[1]), std::abs(b.state.elastic_slip[0]),
+                std::abs(b.state.elastic_slip[1]), std::abs(b.state.accumulated_slip)});
+  const double scale = std::max(
+      {std::abs(b.dissipation_increment), std::abs(b.state.dissipation), std::abs(b.traction_limit) * slip_scale});
   return std::abs(a.dissipation_increment - b.dissipation_increment) <= 1e-13 * scale &&
          std::abs(a.state.dissipation - b.state.dissipation) <= 1e-13 * scale;
 }
@@ -75,12 +75,13 @@ bool dissipation_close(const friction_law_stick_slip_result& a, const friction_l
   const bool ok =
       group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit}) &&
       group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}) &&
-      group_close({a.plastic_slip[0], a.plastic_slip[1], a.state.elastic_slip[0], a.state.elastic_slip[1], a.state.accumulated_slip},
-                  {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1], b.state.accumulated_slip}) &&
+      group_close({a.plastic_slip[0], a.plastic_slip[1], a.state.elastic_slip[0], a.state.elastic_slip[1],
+                   a.state.accumulated_slip},
+                  {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1],
+                   b.state.accumulated_slip}) &&
       group_close({a.dtau_dgamma[0], a.dtau_dgamma[1], a.dtau_dgamma[2], a.dtau_dgamma[3]},
                   {b.dtau_dgamma[0], b.dtau_dgamma[1], b.dtau_dgamma[2], b.dtau_dgamma[3]}) &&
-      dissipation_close(a, b) &&
-      group_close({a.mu_s}, {b.mu_s});
+      dissipation_close(a, b) && group_close({a.mu_s}, {b.mu_s});
   return ok ? ::testing::AssertionSuccess() : ::testing::AssertionFailure() << "values differ";
 }
 
@@ -114,7 +115,8 @@ TEST(CApi, LoadErrorsComeBackAsStatusAndMessage) {
   EXPECT_EQ(friction_law_load_string("{", 1, nullptr, &law, tiny, 0), FRICTION_LAW_LAW_FILE_ERROR);
 
   EXPECT_EQ(friction_law_load_file(nullptr, &law, error, sizeof error), FRICTION_LAW_INVALID_ARGUMENT);
-  EXPECT_EQ(friction_law_load_file(power_law_file.c_str(), nullptr, error, sizeof error), FRICTION_LAW_INVALID_ARGUMENT);
+  EXPECT_EQ(friction_law_load_file(power_law_file.c_str(), nullptr, error, sizeof error),
+            FRICTION_LAW_INVALID_ARGUMENT);
   EXPECT_EQ(friction_law_load_string(nullptr, 0, nullptr, &law, error, sizeof error), FRICTION_LAW_INVALID_ARGUMENT);
   friction_law_free(nullptr);
 }
@@ -135,7 +137,8 @@ TEST(CApi, LoadFromStringEqualsLoadFromFile) {
 }
 
 TEST(CApi, DescribesEveryShippedLaw) {
-  for (const char* file : {"coulomb_0.3.json", "deladi2006_Fs_pn_Ra.json", "deladi2006_Fs_pn_E.json", "deladi2006_mu.json"}) {
+  for (const char* file :
+       {"coulomb_0.3.json", "deladi2006_Fs_pn_Ra.json", "deladi2006_Fs_pn_E.json", "deladi2006_mu.json"}) {
     const std::string path = laws_dir + "/" + file;
     Handle h(path);
     const auto law = friction_law::runtime::Law::from_file(path);
@@ -171,18 +174,22 @@ TEST(CApi, EvaluateIsTheRuntimeBitForBitUnderEveryPolicy) {
       const auto r = law.evaluate(p, R_a, E, policies[pc]);
       EXPECT_EQ(status, e.status);
       EXPECT_TRUE(same_bits(e.mu_s, r.mu_s) && same_bits(e.tau_s, r.tau_s) && same_bits(e.delta_l, r.delta_l) &&
-                  same_bits(e.dmu_dp, r.dmu_dp) && same_bits(e.dtau_dp, r.dtau_dp) && same_bits(e.ddelta_dp, r.ddelta_dp))
+                  same_bits(e.dmu_dp, r.dmu_dp) && same_bits(e.dtau_dp, r.dtau_dp) &&
+                  same_bits(e.ddelta_dp, r.ddelta_dp))
           << p;
       EXPECT_EQ(e.in_range, r.in_range ? 1 : 0);
     }
   friction_law_evaluation e;
-  EXPECT_EQ(friction_law_evaluate(h.law, 1e7, R_a, E, FRICTION_LAW_POLICY_ERROR, &e, nullptr), FRICTION_LAW_OUT_OF_RANGE);
+  EXPECT_EQ(friction_law_evaluate(h.law, 1e7, R_a, E, FRICTION_LAW_POLICY_ERROR, &e, nullptr),
+            FRICTION_LAW_OUT_OF_RANGE);
   EXPECT_EQ(e.tau_s, 0.0);
   EXPECT_EQ(friction_law_evaluate(h.law, 1e5, R_a, E, FRICTION_LAW_POLICY_CLAMP, &e, nullptr), FRICTION_LAW_OK);
   EXPECT_EQ(friction_law_evaluate(h.law, 1e7, R_a, E, FRICTION_LAW_POLICY_CLAMP, &e, nullptr), FRICTION_LAW_CLAMPED);
-  EXPECT_EQ(friction_law_evaluate(h.law, 1e7, R_a, E, FRICTION_LAW_POLICY_EXTRAPOLATE, &e, nullptr), FRICTION_LAW_EXTRAPOLATED);
+  EXPECT_EQ(friction_law_evaluate(h.law, 1e7, R_a, E, FRICTION_LAW_POLICY_EXTRAPOLATE, &e, nullptr),
+            FRICTION_LAW_EXTRAPOLATED);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(friction_law_evaluate(h.law, nan, R_a, E, FRICTION_LAW_POLICY_DEFAULT, &e, nullptr), FRICTION_LAW_INVALID_INPUT);
+  EXPECT_EQ(friction_law_evaluate(h.law, nan, R_a, E, FRICTION_LAW_POLICY_DEFAULT, &e, nullptr),
+            FRICTION_LAW_INVALID_INPUT);
   EXPECT_EQ(e.mu_s, 0.0);
   EXPECT_EQ(friction_law_evaluate(h.law, 1e5, R_a, E, 7, &e, nullptr), FRICTION_LAW_INVALID_ARGUMENT);
   EXPECT_EQ(friction_law_evaluate(nullptr, 1e5, R_a, E, 0, &e, nullptr), FRICTION_LAW_INVALID_ARGUMENT);
@@ -215,8 +222,9 @@ TEST(CApi, EvaluateArrayEqualsScalarCallsAndCounts) {
   friction_law_evaluation guard;
   std::memset(&guard, 0x5a, sizeof guard);
   std::vector<friction_law_evaluation> untouched(p.size(), guard);
-  EXPECT_EQ(friction_law_evaluate_array(h.law, p.size(), p.data(), ra.data(), 2, &e_one, 1, 0, untouched.data(), nullptr),
-            FRICTION_LAW_INVALID_ARGUMENT);
+  EXPECT_EQ(
+      friction_law_evaluate_array(h.law, p.size(), p.data(), ra.data(), 2, &e_one, 1, 0, untouched.data(), nullptr),
+      FRICTION_LAW_INVALID_ARGUMENT);
   EXPECT_EQ(std::memcmp(&untouched[0], &guard, sizeof guard), 0);
 }
 
@@ -234,7 +242,8 @@ TEST(CApi, StickSlipIsTheRuntimeUpdateBitForBit) {
       friction_law_stick_slip_result r = blank_result();
       ASSERT_GE(friction_law_stick_slip(h.law, n, &c, &in, &s, &r, nullptr), 0);
       using namespace friction_law::runtime;
-      StickSlipInput cin{{ev.tau_s, ev.dtau_dp, ev.delta_l, ev.ddelta_dp}, p, {in.slip_increment[0], in.slip_increment[1]}, false};
+      StickSlipInput cin{
+          {ev.tau_s, ev.dtau_dp, ev.delta_l, ev.ddelta_dp}, p, {in.slip_increment[0], in.slip_increment[1]}, false};
       SlipState cs{{s.elastic_slip[0], s.elastic_slip[1]}, s.accumulated_slip, s.dissipation, false};
       StickSlipResult cr;
       ASSERT_EQ(update_stick_slip(n, cin, cs, cr), UpdateStatus::ok);
@@ -341,19 +350,19 @@ TEST(CApi, ReplayedHistoryGivesClosedFormTractions) {
     EXPECT_GE(r.dissipation_increment, 0.0);
     return r;
   };
-  s = step(1e6, 0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 1.5e5).state;   // stick
-  s = step(1e6, 1.5e-6, 0, FRICTION_LAW_BRANCH_SLIP, 3e5).state;      // slip: 0.5 um of plastic slip
+  s = step(1e6, 0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 1.5e5).state; // stick
+  s = step(1e6, 1.5e-6, 0, FRICTION_LAW_BRANCH_SLIP, 3e5).state;    // slip: 0.5 um of plastic slip
   EXPECT_NEAR(s.dissipation, 3e5 * 1e-6, 1e-12);
-  s = step(1e6, -0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 1.5e5).state;  // reversal: back along the spring
-  s = step(1e6, -2.5e-6, 0, FRICTION_LAW_BRANCH_SLIP, -3e5).state;    // slip the other way
-  s = step(1e6, 0.1e-6, 1, FRICTION_LAW_BRANCH_OPEN, 0.0).state;      // open: spring released
+  s = step(1e6, -0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 1.5e5).state; // reversal: back along the spring
+  s = step(1e6, -2.5e-6, 0, FRICTION_LAW_BRANCH_SLIP, -3e5).state;   // slip the other way
+  s = step(1e6, 0.1e-6, 1, FRICTION_LAW_BRANCH_OPEN, 0.0).state;     // open: spring released
   EXPECT_EQ(s.elastic_slip[0], 0.0);
-  s = step(2e6, 0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 3e5).state;     // re-close at 2 MPa: k_t = 6e11
+  s = step(2e6, 0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 3e5).state; // re-close at 2 MPa: k_t = 6e11
   // Cut-back: the increment of 2 um fails, a quarter is tried from the same start, then the full
   // increment again gives the first answer bit for bit.
   const auto full = step(2e6, 2e-6, 0, FRICTION_LAW_BRANCH_SLIP, 6e5);
   const auto quarter = step(2e6, 0.5e-6, 0, FRICTION_LAW_BRANCH_STICK, 6e5);
-  EXPECT_NEAR(quarter.state.elastic_slip[0], 1e-6, 1e-20);  // exactly at delta_l: still stick
+  EXPECT_NEAR(quarter.state.elastic_slip[0], 1e-6, 1e-20); // exactly at delta_l: still stick
   const auto replay = step(2e6, 2e-6, 0, FRICTION_LAW_BRANCH_SLIP, 6e5);
   EXPECT_TRUE(same(full, replay));
 }
@@ -422,8 +431,10 @@ TEST(CApi, BadArgumentsLeaveOutputsUntouched) {
   const friction_law_slip_state negative{{0, 0}, -1.0, 0, 0};
   EXPECT_EQ(friction_law_stick_slip(h.law, 1, &c, &in, &negative, &r, nullptr), FRICTION_LAW_INVALID_INPUT);
   EXPECT_EQ(std::memcmp(&r, &guard, sizeof r), 0);
-  EXPECT_EQ(friction_law_stick_slip_array(h.law, 1, &c, 1, nullptr, &s, &r, nullptr, nullptr), FRICTION_LAW_INVALID_ARGUMENT);
-  EXPECT_EQ(friction_law_stick_slip_array(h.law, 1, &c, 0, nullptr, nullptr, nullptr, nullptr, nullptr), FRICTION_LAW_OK);
+  EXPECT_EQ(friction_law_stick_slip_array(h.law, 1, &c, 1, nullptr, &s, &r, nullptr, nullptr),
+            FRICTION_LAW_INVALID_ARGUMENT);
+  EXPECT_EQ(friction_law_stick_slip_array(h.law, 1, &c, 0, nullptr, nullptr, nullptr, nullptr, nullptr),
+            FRICTION_LAW_OK);
   EXPECT_STREQ(friction_law_status_name(FRICTION_LAW_OUT_OF_RANGE), "out of range");
   EXPECT_STREQ(friction_law_status_name(42), "unknown status");
 }
@@ -439,7 +450,8 @@ TEST(CApi, ThreadsSharingOneHandleGetTheSingleThreadedResults) {
     in[i] = {1e3 + 500.0 * static_cast<double>(i), {1e-8 * static_cast<double>(i % 13), -3e-9}, 0};
   std::vector<friction_law_stick_slip_result> reference(n, blank_result());
   for (std::size_t i = 0; i < n; ++i) friction_law_stick_slip(h.law, 2, &c, &in[i], &start[i], &reference[i], nullptr);
-  std::vector<std::vector<friction_law_stick_slip_result>> results(4, std::vector<friction_law_stick_slip_result>(n, blank_result()));
+  std::vector<std::vector<friction_law_stick_slip_result>> results(
+      4, std::vector<friction_law_stick_slip_result>(n, blank_result()));
   std::vector<friction_law_counters> counters(4, friction_law_counters{});
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t)

@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
   friction_law_description d;
   friction_law_name(law, name, sizeof name);
   friction_law_describe(law, &d);
-  printf("law %s: kind %d, p_n in [%g, %g] %s, R_a in [%g, %g] %s, delta_l %s\n", name, d.kind, d.p_n.min,
-         d.p_n.max, d.p_n_unit, d.R_a.min, d.R_a.max, d.R_a_unit, d.has_limiting_displacement ? "yes" : "no");
+  printf("law %s: kind %d, p_n in [%g, %g] %s, R_a in [%g, %g] %s, delta_l %s\n", name, d.kind, d.p_n.min, d.p_n.max,
+         d.p_n_unit, d.R_a.min, d.R_a.max, d.R_a_unit, d.has_limiting_displacement ? "yes" : "no");
 
   /* One point: mu_s, tau_s, delta_l and their p-derivatives. */
   const double R_a = 6e-7, E = 13.6e6, p = 1e5;
@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
     friction_law_free(law);
     return 1;
   }
-  printf("p = %g Pa: mu_s = %.6g, tau_s = %.6g Pa, delta_l = %.6g m, dtau/dp = %.6g\n", p, e.mu_s, e.tau_s,
-         e.delta_l, e.dtau_dp);
+  printf("p = %g Pa: mu_s = %.6g, tau_s = %.6g Pa, delta_l = %.6g m, dtau/dp = %.6g\n", p, e.mu_s, e.tau_s, e.delta_l,
+         e.dtau_dp);
 
   /* One contact point in 2D (NFDIR = 1) loaded in steps of delta_l/4: four sticks, then slip. */
   friction_law_contact contact;
@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
       break;
     }
     printf("step %d: %s, tau = %.6g Pa, d tau/d gamma = %.6g Pa/m, dissipated %.3g J/m^2\n", step,
-           r.branch == FRICTION_LAW_BRANCH_STICK ? "stick" : r.branch == FRICTION_LAW_BRANCH_SLIP ? "slip " : "open ",
+           r.branch == FRICTION_LAW_BRANCH_STICK  ? "stick"
+           : r.branch == FRICTION_LAW_BRANCH_SLIP ? "slip "
+                                                  : "open ",
            r.traction[0], r.dtau_dgamma[0], r.state.dissipation);
     ok = ok && r.branch == (step <= 4 ? FRICTION_LAW_BRANCH_STICK : FRICTION_LAW_BRANCH_SLIP);
     ok = ok && r.traction[0] <= e.tau_s * (1.0 + 1e-15);

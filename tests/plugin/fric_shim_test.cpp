@@ -15,7 +15,6 @@
 #include <type_traits>
 #include <vector>
 
-
 namespace {
 
 // Doubles first, then the two ints: no padding, so whole calls compare with memcmp.
@@ -45,7 +44,7 @@ TEST(FricShim, DynamicRatioFromProps4AppliesWhileSliding) {
   use_test_law();
   FricCall c;
   c.props[3] = 0.5;
-  c.statev[1] = 1.0;  // sliding at the start of the increment
+  c.statev[1] = 1.0; // sliding at the start of the increment
   c.dgam[0] = 2e-6;
   c.run();
   EXPECT_EQ(c.lm, 0);
@@ -53,7 +52,7 @@ TEST(FricShim, DynamicRatioFromProps4AppliesWhileSliding) {
   EXPECT_DOUBLE_EQ(c.statev[0], 0.5e-6);
   EXPECT_DOUBLE_EQ(c.dslip[0], 1.5e-6);
   EXPECT_EQ(c.pnewdt, 1.0);
-  EXPECT_EQ(c.ddtddt[0], -1.0);  // never written
+  EXPECT_EQ(c.ddtddt[0], -1.0); // never written
 }
 
 TEST(FricShim, ReplayFromTheSameStatevIsBitIdentical) {
@@ -64,7 +63,7 @@ TEST(FricShim, ReplayFromTheSameStatevIsBitIdentical) {
   a.run();
   FricCall quarter = b;
   quarter.dgam[0] = 0.225e-6;
-  quarter.run();  // a cut-back attempt in between, from the same start state
+  quarter.run(); // a cut-back attempt in between, from the same start state
   b.run();
   EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
   EXPECT_DOUBLE_EQ(a.tau[0], 3e5);

@@ -32,5 +32,5 @@ TEST(VfrictionOverflow, InfiniteLimitAndStickForceGiveZeroNotMinusInfinity) {
   const double f = vfriction_force(1e308, 1e10, std::numeric_limits<double>::infinity());
   EXPECT_TRUE(std::isfinite(f)) << f;
   EXPECT_EQ(f, 0.0);
-  EXPECT_EQ(vfriction_force(1e4, 1e-6, 1.0), -1.0);  // p = 1e10 Pa: limit 2e4 N > 1 N, ordinary stick
+  EXPECT_EQ(vfriction_force(1e4, 1e-6, 1.0), -1.0); // p = 1e10 Pa: limit 2e4 N > 1 N, ordinary stick
 }

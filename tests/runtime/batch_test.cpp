@@ -65,7 +65,7 @@ TEST(Batch, PerPointRoughnessAndModulusEqualTheScalarPathBitForBit) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<double> p, r, e;
   for (int i = 0; i < 4096; ++i) {
-    p.push_back(i % 97 == 0 ? -1.0 : 1e1 * std::pow(1e6, u(rng)));  // some invalid, some outside
+    p.push_back(i % 97 == 0 ? -1.0 : 1e1 * std::pow(1e6, u(rng))); // some invalid, some outside
     r.push_back(5e-8 * std::pow(100.0, u(rng)));
     e.push_back(5e5 * std::pow(1e3, u(rng)));
   }
@@ -97,17 +97,21 @@ TEST(Batch, SharedRoughnessAndModulusMatchTheScalarPath) {
     t[i] = 1.0 + std::sin(static_cast<double>(i)) * 0.5;
     d[i] = 1e-7 * (2.0 + std::cos(static_cast<double>(i)));
   }
-  TableGrid one_p{{1e4}, log_spaced(1e-7, 2e-6, 5), log_spaced(1e6, 1e8, 3)};  // the law ignores p_n
-  const Law laws[] = {general_power_law(), Law(header(), CoulombLaw(0.3, 1e-6)), Law(header(), TableLaw(g, t, d)),
-                      Law(header(), TableLaw(g, t)), uneven_table(),
-                      Law(header(), TableLaw(one_p, std::vector<double>(15, 3.0))), table_law_16()};
+  TableGrid one_p{{1e4}, log_spaced(1e-7, 2e-6, 5), log_spaced(1e6, 1e8, 3)}; // the law ignores p_n
+  const Law laws[] = {general_power_law(),
+                      Law(header(), CoulombLaw(0.3, 1e-6)),
+                      Law(header(), TableLaw(g, t, d)),
+                      Law(header(), TableLaw(g, t)),
+                      uneven_table(),
+                      Law(header(), TableLaw(one_p, std::vector<double>(15, 3.0))),
+                      table_law_16()};
   const bool bitwise[] = {false, true, false, false, true, false, false};
   std::vector<double> p;
   for (int i = 0; i < 2000; ++i) p.push_back(i % 101 == 0 ? -5.0 : 1e-1 * std::pow(10.0, 8.0 * i / 2000.0));
   p.push_back(0.0);
   p.push_back(std::numeric_limits<double>::quiet_NaN());
   p.push_back(std::numeric_limits<double>::infinity());
-  p.push_back(1e300);  // extrapolated: overflows to a numerical error
+  p.push_back(1e300); // extrapolated: overflows to a numerical error
   for (std::size_t k = 0; k < std::size(laws); ++k)
     for (auto policy : {OutOfRangePolicy::clamp, OutOfRangePolicy::extrapolate, OutOfRangePolicy::error})
       for (auto [r, e] : {std::pair{6e-7, 1e7}, {5e-6, 1e7}, {6e-7, 3e5}, {-1.0, 1e7}, {6e-7, std::nan("")}}) {
@@ -137,7 +141,8 @@ TEST(Batch, SimdLanesAndTheLoopsRemainderGiveTheSameBits) {
   // nor on the block's size: batch_block_size + 3 points against each point on its own.
   const Law laws[] = {general_power_law(), table_law_16()};
   std::vector<double> p;
-  for (std::size_t i = 0; i < batch_block_size + 3; ++i) p.push_back(1e3 * std::pow(1e3, static_cast<double>(i) / 130.0));
+  for (std::size_t i = 0; i < batch_block_size + 3; ++i)
+    p.push_back(1e3 * std::pow(1e3, static_cast<double>(i) / 130.0));
   const std::vector<double> r{6e-7}, e{1.36e7};
   for (const Law& law : laws) {
     std::vector<Evaluation> all(p.size());

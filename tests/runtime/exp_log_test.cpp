@@ -24,8 +24,7 @@ double ulp_error(double y, long double exact) {
 }
 
 // Largest ulp error of f against the long-double exact over n points drawn by draw.
-template <class F, class Exact, class Draw>
-double max_error(F f, Exact exact, Draw draw, int n) {
+template <class F, class Exact, class Draw> double max_error(F f, Exact exact, Draw draw, int n) {
   std::mt19937_64 rng(11);
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -35,14 +34,14 @@ double max_error(F f, Exact exact, Draw draw, int n) {
   return worst;
 }
 
-template <class Draw>
-double max_exp_error(Draw draw, int n) {
-  return max_error(el::exp, [](long double x) { return std::exp(x); }, draw, n);
+template <class Draw> double max_exp_error(Draw draw, int n) {
+  return max_error(
+      el::exp, [](long double x) { return std::exp(x); }, draw, n);
 }
 
-template <class Draw>
-double max_log_error(Draw draw, int n) {
-  return max_error(el::log, [](long double x) { return std::log(x); }, draw, n);
+template <class Draw> double max_log_error(Draw draw, int n) {
+  return max_error(
+      el::log, [](long double x) { return std::log(x); }, draw, n);
 }
 
 // The stated bound (exp_log.hpp): 1 ulp for results >= DBL_MIN, 1 subnormal spacing below
@@ -71,12 +70,12 @@ TEST(ExpLog, ExpSpecialValues) {
   EXPECT_EQ(el::exp(limits::infinity()), limits::infinity());
   EXPECT_EQ(el::exp(-limits::infinity()), 0.0);
   EXPECT_TRUE(std::isnan(el::exp(limits::quiet_NaN())));
-  EXPECT_EQ(el::exp(709.79), limits::infinity());  // above ln DBL_MAX
+  EXPECT_EQ(el::exp(709.79), limits::infinity()); // above ln DBL_MAX
   EXPECT_EQ(el::exp(1e300), limits::infinity());
-  EXPECT_EQ(el::exp(-745.2), 0.0);  // below half the smallest subnormal
+  EXPECT_EQ(el::exp(-745.2), 0.0); // below half the smallest subnormal
   EXPECT_EQ(el::exp(-1e300), 0.0);
   EXPECT_EQ(el::exp(-745.1), limits::denorm_min());
-  const double near_max = 709.782712893384;  // e^x just below DBL_MAX
+  const double near_max = 709.782712893384; // e^x just below DBL_MAX
   EXPECT_LE(ulp_error(el::exp(near_max), std::exp(static_cast<long double>(near_max))), bound);
 }
 

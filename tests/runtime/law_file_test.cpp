@@ -49,9 +49,7 @@ Law table_law() {
 }
 
 // A valid power-law document to break one field at a time.
-json valid_doc() {
-  return json::parse(general_power_law().to_json());
-}
+json valid_doc() { return json::parse(general_power_law().to_json()); }
 
 std::string error_of(const json& doc) {
   try {

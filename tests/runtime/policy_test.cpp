@@ -14,7 +14,9 @@ struct Point {
 };
 
 // mu = k p^(a-1) with a < 1: mu -> inf and d mu/dp -> -inf as p -> 0 without regularisation.
-Law softening_law(OutOfRangePolicy policy) { return Law(header(policy), PowerLaw({2.0, 0.7, 0.0, 0.0}, PowerLawTerm{1e-9, 0.4, 0.0, 0.0})); }
+Law softening_law(OutOfRangePolicy policy) {
+  return Law(header(policy), PowerLaw({2.0, 0.7, 0.0, 0.0}, PowerLawTerm{1e-9, 0.4, 0.0, 0.0}));
+}
 } // namespace
 
 TEST(Policy, ClampEvaluatesMuAndDeltaAtTheBoxEdgeAndKeepsTauProportionalToPressure) {
@@ -74,11 +76,11 @@ TEST(Policy, PerCallPolicyOverridesTheLawDefault) {
 TEST(Policy, CountersCountWhatHappened) {
   const Law law = general_power_law(OutOfRangePolicy::clamp);
   EvaluationCounters c;
-  law.evaluate(5e4, 6e-7, 1e7, &c);                                  // ok
-  law.evaluate(5e7, 6e-7, 1e7, &c);                                  // clamped
-  law.evaluate(5e7, 6e-7, 1e7, OutOfRangePolicy::extrapolate, &c);   // extrapolated
-  law.evaluate(5e7, 6e-7, 1e7, OutOfRangePolicy::error, &c);         // error
-  law.evaluate(not_a_number, 6e-7, 1e7, &c);                                  // error
+  law.evaluate(5e4, 6e-7, 1e7, &c);                                // ok
+  law.evaluate(5e7, 6e-7, 1e7, &c);                                // clamped
+  law.evaluate(5e7, 6e-7, 1e7, OutOfRangePolicy::extrapolate, &c); // extrapolated
+  law.evaluate(5e7, 6e-7, 1e7, OutOfRangePolicy::error, &c);       // error
+  law.evaluate(not_a_number, 6e-7, 1e7, &c);                       // error
   EXPECT_EQ(c.evaluations, 5u);
   EXPECT_EQ(c.clamped, 1u);
   EXPECT_EQ(c.extrapolated, 1u);
@@ -93,7 +95,8 @@ TEST(Policy, InvalidInputsNeverGiveNaN) {
   for (const auto policy : {OutOfRangePolicy::clamp, OutOfRangePolicy::extrapolate, OutOfRangePolicy::error}) {
     const Law law = general_power_law(policy);
     const Point points[] = {{not_a_number, 6e-7, 1e7}, {5e4, not_a_number, 1e7}, {5e4, 6e-7, not_a_number},
-                            {inf, 6e-7, 1e7}, {-1.0, 6e-7, 1e7}, {5e4, 0.0, 1e7}, {5e4, 6e-7, -inf}, {5e4, 6e-7, 0.0}};
+                            {inf, 6e-7, 1e7},          {-1.0, 6e-7, 1e7},        {5e4, 0.0, 1e7},
+                            {5e4, 6e-7, -inf},         {5e4, 6e-7, 0.0}};
     for (const Point& x : points) {
       const Evaluation v = law.evaluate(x.p, x.r, x.e);
       EXPECT_EQ(v.status, Status::invalid_input);
@@ -117,9 +120,9 @@ TEST(Regularisation, ExtrapolationBelowThePressureFloorKeepsDerivativesFinite) {
   for (double p : {0.0, 1e-12, 1e-3, 0.5 * p_r}) {
     const Evaluation v = law.evaluate(p, 1e-6, 1e7);
     EXPECT_EQ(v.status, Status::extrapolated);
-    EXPECT_EQ(v.mu_s, at_floor.mu_s);  // mu frozen at p_r
+    EXPECT_EQ(v.mu_s, at_floor.mu_s); // mu frozen at p_r
     EXPECT_EQ(v.dmu_dp, 0.0);
-    EXPECT_EQ(v.dtau_dp, at_floor.mu_s);  // tau linear in p, finite slope
+    EXPECT_EQ(v.dtau_dp, at_floor.mu_s); // tau linear in p, finite slope
     EXPECT_EQ(v.tau_s, at_floor.mu_s * p);
     EXPECT_EQ(v.delta_l, at_floor.delta_l);
     EXPECT_TRUE(std::isfinite(v.dmu_dp) && std::isfinite(v.ddelta_dp));
@@ -158,7 +161,7 @@ TEST(Regularisation, TableAndCoulombDerivativesMatchFiniteDifferencesNearZeroPre
   std::vector<double> t(g.size()), d(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double p = g.p_n[i % 7];
-    t[i] = 0.5 * std::pow(p, 0.8) * (1.0 + 0.01 * static_cast<double>(i / 7));  // mu ~ p^-0.2: steep at 0
+    t[i] = 0.5 * std::pow(p, 0.8) * (1.0 + 0.01 * static_cast<double>(i / 7)); // mu ~ p^-0.2: steep at 0
     d[i] = 1e-9 * std::pow(p, 0.5);
   }
   const Law table(header(), TableLaw(g, t, d)), coulomb(header(), CoulombLaw(0.3, 1e-6));

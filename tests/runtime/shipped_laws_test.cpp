@@ -11,7 +11,7 @@ using namespace friction_law::runtime;
 namespace {
 Law shipped(const std::string& name) { return Law::from_file(std::string(LAWS_DIR) + "/" + name + ".json"); }
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
-constexpr double A_n = 6.6e-8;  // m², Table 7.1
+constexpr double A_n = 6.6e-8; // m², Table 7.1
 } // namespace
 
 TEST(ShippedLaws, MuLawOfTheFeRun) {
@@ -20,7 +20,7 @@ TEST(ShippedLaws, MuLawOfTheFeRun) {
   ASSERT_EQ(v.status, Status::ok);
   EXPECT_LT(rel(v.mu_s, 0.0082 * std::pow(1e5, 0.28)), 1e-14);
   EXPECT_LT(rel(v.dmu_dp, 0.28 * 0.0082 * std::pow(1e5, -0.72)), 1e-13);
-  EXPECT_LT(rel(v.delta_l, 5e-10 * std::pow(1e5, 0.55) * std::pow(0.3, -0.45)), 1e-14);  // eq. 7.2 at 0.3 µm
+  EXPECT_LT(rel(v.delta_l, 5e-10 * std::pow(1e5, 0.55) * std::pow(0.3, -0.45)), 1e-14); // eq. 7.2 at 0.3 µm
 }
 
 TEST(ShippedLaws, Eq71And72InSiEqualTheMicrometreForm) {
@@ -29,9 +29,9 @@ TEST(ShippedLaws, Eq71And72InSiEqualTheMicrometreForm) {
     for (double ra_um : {0.3, 0.45, 0.6}) {
       const Evaluation v = law.evaluate(p, ra_um * 1e-6, 13.6e6);
       ASSERT_EQ(v.status, Status::ok);
-      const double F_s = 1e-10 * std::pow(p, 1.28) * std::pow(ra_um, -1.4);  // eq. 7.1, N
+      const double F_s = 1e-10 * std::pow(p, 1.28) * std::pow(ra_um, -1.4); // eq. 7.1, N
       EXPECT_LT(rel(v.tau_s * A_n, F_s), 1e-14) << p << " " << ra_um;
-      EXPECT_LT(rel(v.delta_l, 5e-10 * std::pow(p, 0.55) * std::pow(ra_um, -0.45)), 1e-14);  // eq. 7.2
+      EXPECT_LT(rel(v.delta_l, 5e-10 * std::pow(p, 0.55) * std::pow(ra_um, -0.45)), 1e-14); // eq. 7.2
     }
 }
 
@@ -41,8 +41,8 @@ TEST(ShippedLaws, Eq73And74InSiEqualTheMegapascalForm) {
     for (double e_mpa : {13.56, 13.6}) {
       const Evaluation v = law.evaluate(p, 0.6e-6, e_mpa * 1e6);
       ASSERT_EQ(v.status, Status::ok);
-      EXPECT_LT(rel(v.tau_s * A_n, 4e-7 * std::pow(p, 1.07) * std::pow(e_mpa, -2.0)), 1e-14);  // eq. 7.3
-      EXPECT_LT(rel(v.delta_l, 4e-6 * std::pow(p, 0.22) * std::pow(e_mpa, -2.0)), 1e-14);      // eq. 7.4
+      EXPECT_LT(rel(v.tau_s * A_n, 4e-7 * std::pow(p, 1.07) * std::pow(e_mpa, -2.0)), 1e-14); // eq. 7.3
+      EXPECT_LT(rel(v.delta_l, 4e-6 * std::pow(p, 0.22) * std::pow(e_mpa, -2.0)), 1e-14);     // eq. 7.4
     }
 }
 

@@ -154,7 +154,7 @@ TEST(StickSlipTangents, SlipBranch2DIncludingDirectionTerm) {
   check_tangents(2, law, p, {1.1 * d, -0.7 * d}, stretched({0.3 * d, 0.5 * d}), Branch::slip);
   check_tangents(2, law, p, {-2.0 * d, 0.4 * d}, stretched({0.6 * d, -0.6 * d}), Branch::slip);
   const StickSlipResult r = update_at(2, law, p, {1.1 * d, -0.7 * d}, stretched({0.3 * d, 0.5 * d}));
-  EXPECT_NE(r.dtau_dgamma[1], 0.0);  // the off-diagonal direction term is really there
+  EXPECT_NE(r.dtau_dgamma[1], 0.0); // the off-diagonal direction term is really there
 }
 
 TEST(StickSlipTangents, DynamicCoefficientWhileSliding) {
@@ -166,7 +166,7 @@ TEST(StickSlipTangents, DynamicCoefficientWhileSliding) {
 }
 
 TEST(StickSlipTangents, FlooredDeltaRigidPlasticLimit) {
-  const TestLaw coulomb{.mu0 = 0.3, .a = 1.0, .c = 0.0, .b = 0.0};  // delta_l = 0: k_t = tau_s/delta_min
+  const TestLaw coulomb{.mu0 = 0.3, .a = 1.0, .c = 0.0, .b = 0.0}; // delta_l = 0: k_t = tau_s/delta_min
   const StickSlipSettings s;
   check_tangents(2, coulomb, 1e6, {0.2e-9, 0.1e-9}, stretched({0.1e-9, 0.0}), Branch::stick, s);
   check_tangents(2, coulomb, 1e6, {2e-9, 1e-9}, stretched({0.1e-9, 0.0}), Branch::slip, s);
@@ -251,7 +251,7 @@ TEST(StickSlipOnset, OneStepEitherSideOfDeltaLIn2D) {
   const TestLaw law;
   const double p = 2e5;
   const LawPoint lp = law.at(p);
-  const double c = 0.6, s = 0.8;  // a direction off the axes
+  const double c = 0.6, s = 0.8; // a direction off the axes
   for (const double f : {1.0 - 1e-12, 1.0 + 1e-12}) {
     const double u = f * lp.delta_l;
     const StickSlipResult r = update(2, {lp, p, {c * u, s * u}, false}, {});
@@ -275,7 +275,7 @@ TEST(StickSlipHistory, StickSlipReversalOpenRecloseCutBack1D) {
   EXPECT_EQ(r.branch, Branch::stick);
   expect_rel(r.traction[0], 2e5);
   expect_rel(r.dtau_dgamma[0], 4e11);
-  expect_rel(r.dtau_dp[0], (0.4 - 4e11 * 1e-13) / 1e-6 * 0.5e-6);  // dk/dp u = (tau' - k delta')/delta u
+  expect_rel(r.dtau_dp[0], (0.4 - 4e11 * 1e-13) / 1e-6 * 0.5e-6); // dk/dp u = (tau' - k delta')/delta u
   st = r.state;
 
   // 2. slip: u = 1.5e-6 > 1e-6, tau = 4e5, gamma_e = 1e-6, slip 0.5e-6, work 4e5 * 0.5e-6 = 0.2 J/m^2.
@@ -345,7 +345,7 @@ TEST(StickSlipHistory, StickSlipReversalOpenRecloseCutBack1D) {
 
 TEST(StickSlipHistory, PressureChangeAtFixedStretch) {
   const LawPoint high{4e5, 0.4, 1e-6, 1e-13};     // k_t = 4e11
-  const LawPoint low{1.5e5, 0.3, 0.75e-6, 1e-12};  // k_t = 2e11
+  const LawPoint low{1.5e5, 0.3, 0.75e-6, 1e-12}; // k_t = 2e11
   // Stuck at gamma_e = 0.8e-6 under the high pressure: tau = 3.2e5.
   StickSlipResult r = update(1, {high, 1e6, {0.8e-6, 0}, false}, {});
   ASSERT_EQ(r.branch, Branch::stick);
@@ -364,7 +364,7 @@ TEST(StickSlipHistory, PressureChangeAtFixedStretch) {
 }
 
 TEST(StickSlipHistory, SlipChangingDirection2D) {
-  const LawPoint a{4e5, 0.4, 1e-6, 1e-13};  // k_t = 4e11
+  const LawPoint a{4e5, 0.4, 1e-6, 1e-13}; // k_t = 4e11
   // Stick at gamma_e = (0.6e-6, 0): tau = (2.4e5, 0).
   StickSlipResult r = update(2, {a, 1e6, {0.6e-6, 0.0}, false}, {});
   ASSERT_EQ(r.branch, Branch::stick);
@@ -391,7 +391,7 @@ TEST(StickSlipHistory, SlipChangingDirection2D) {
 }
 
 TEST(StickSlipHistory, DynamicCoefficientDropsAndRecovers) {
-  const LawPoint a{4e5, 0.4, 1e-6, 0.0};  // k_t = 4e11
+  const LawPoint a{4e5, 0.4, 1e-6, 0.0}; // k_t = 4e11
   const StickSlipSettings s{.dynamic_ratio = 0.75};
   // Break away at the static limit: tau = 4e5, gamma_e = 1e-6.
   StickSlipResult r = update(1, {a, 1e6, {2e-6, 0}, false}, {}, s);
@@ -431,7 +431,7 @@ TEST(StickSlipBatch, BitIdenticalToScalarCalls) {
       in[i] = {lp, p, {2 * lp.delta_l * unit(rng), 2 * lp.delta_l * unit(rng)}, i % 77 == 0};
       start[i] = {{lp.delta_l * unit(rng), lp.delta_l * unit(rng)}, 1e-6, 0.1, i % 3 == 0};
     }
-    in[100].slip_increment[0] = qnan;  // one bad point in the middle
+    in[100].slip_increment[0] = qnan; // one bad point in the middle
     const StickSlipSettings s{.dynamic_ratio = 0.9};
     std::vector<StickSlipResult> out(count, sentinel());
     std::vector<UpdateStatus> status(count);
@@ -486,7 +486,7 @@ TEST(StickSlipExtremes, TinyAndHugePressure) {
 }
 
 TEST(StickSlipExtremes, ZeroStrengthAtPositivePressure) {
-  const LawPoint zero{0.0, 0.0, 0.0, 0.0};  // tau_s = 0 and delta_l = 0: k_t = 0, no division by zero
+  const LawPoint zero{0.0, 0.0, 0.0, 0.0}; // tau_s = 0 and delta_l = 0: k_t = 0, no division by zero
   for (const double dg : {0.0, 1e-10, 1e-3}) {
     const StickSlipResult r = update(2, {zero, 1e-300, {dg, dg}, false}, {});
     EXPECT_EQ(r.traction[0], 0.0);
@@ -503,7 +503,7 @@ TEST(StickSlipExtremes, TinyAndHugeDeltaL) {
   EXPECT_EQ(r.branch, Branch::stick);
   expect_rel(r.dtau_dgamma[0], 1e5 / 1e-9);
   expect_rel(r.traction[0], 5e4);
-  expect_rel(r.dtau_dp[0], 0.2 / 1e-9 * 0.5e-9);  // floor: delta no longer depends on p
+  expect_rel(r.dtau_dp[0], 0.2 / 1e-9 * 0.5e-9); // floor: delta no longer depends on p
   r = update(1, {tiny, 5e5, {2e-9, 0}, false}, {});
   EXPECT_EQ(r.branch, Branch::slip);
   expect_rel(r.traction[0], 1e5);
@@ -557,7 +557,7 @@ TEST(StickSlipExtremes, BadInputGivesErrorAndLeavesOutputsUntouched) {
   bad_in[9].slip_increment[1] = -pinf;
   bad_in[10].pressure = -qnan;
   bad_in[11].slip_increment[0] = qnan;
-  bad_in[11].open = true;  // open, but the slip increment is still checked
+  bad_in[11].open = true; // open, but the slip increment is still checked
   for (const StickSlipInput& in : bad_in) {
     StickSlipResult out = sentinel();
     EXPECT_EQ(update_stick_slip(2, in, {}, out), UpdateStatus::invalid_input);
@@ -628,7 +628,7 @@ TEST(StickSlipRuntime, PlainValueTypesAndNoexceptEntryPoints) {
   std::span<UpdateStatus> status;
   static_assert(noexcept(update_stick_slip(1, StickSlipInput{}, SlipState{}, r)));
   static_assert(noexcept(update_stick_slip(1, in, start, out, status)));
-  EXPECT_EQ(update_stick_slip(1, in, start, out, status), UpdateStatus::ok);  // an empty batch is fine
+  EXPECT_EQ(update_stick_slip(1, in, start, out, status), UpdateStatus::ok); // an empty batch is fine
 }
 
 TEST(StickSlipRuntime, ConcurrentCallsGiveTheSingleThreadedResults) {

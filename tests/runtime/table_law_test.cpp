@@ -13,9 +13,11 @@ double curved(double p, double r, double e) {
   return 500.0 * std::exp(1.2 * u - 0.04 * u * u - 1.3 * v + 0.1 * v * v - 1.5 * w + 0.05 * w * w + 0.03 * u * w);
 }
 
-TableLaw sampled(const std::function<double(double, double, double)>& tau, std::size_t np, std::size_t nr, std::size_t ne) {
+TableLaw sampled(const std::function<double(double, double, double)>& tau, std::size_t np, std::size_t nr,
+                 std::size_t ne) {
   const ValidityBox b = header().box;
-  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, np), log_spaced(b.R_a.min, b.R_a.max, nr), log_spaced(b.E.min, b.E.max, ne)};
+  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, np), log_spaced(b.R_a.min, b.R_a.max, nr),
+              log_spaced(b.E.min, b.E.max, ne)};
   std::vector<double> t(g.size()), d(g.size());
   for (std::size_t k = 0; k < ne; ++k)
     for (std::size_t j = 0; j < nr; ++j)
@@ -44,7 +46,9 @@ TEST(TableLaw, ReproducesGridValuesAtTheNodes) {
 
 TEST(TableLaw, ReproducesAPowerLawExactlyBetweenNodes) {
   // ln tau is affine in the log coordinates: multilinear interpolation in log space is exact.
-  const auto power = [](double p, double r, double e) { return 6e-2 * std::pow(p, 1.28) * std::pow(r, -1.4) * std::pow(e, -0.5); };
+  const auto power = [](double p, double r, double e) {
+    return 6e-2 * std::pow(p, 1.28) * std::pow(r, -1.4) * std::pow(e, -0.5);
+  };
   const Law law(header(), sampled(power, 4, 4, 4));
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -60,7 +64,7 @@ TEST(TableLaw, DerivativesMatchCentralDifferencesInsideCells) {
   const TableLaw t = sampled(curved, 8, 6, 5);
   const Law law(header(), t);
   const double r = 3.3e-7, e = 2.2e7;
-  for (double p : {1.5e3, 2.5e4, 4.4e5}) {  // away from nodes: the slope jumps there
+  for (double p : {1.5e3, 2.5e4, 4.4e5}) { // away from nodes: the slope jumps there
     const Evaluation v = law.evaluate(p, r, e);
     auto at = [&](auto field) { return [&, field](double q) { return law.evaluate(q, r, e).*field; }; };
     EXPECT_LT(relative(v.dmu_dp, central_difference(at(&Evaluation::mu_s), p, 1e-6)), 1e-6) << p;
@@ -91,7 +95,8 @@ TEST(TableLaw, UnevenNodesAreSearched) {
     for (std::size_t j = 0; j < 2; ++j)
       for (std::size_t i = 0; i < 4; ++i) t[g.index(i, j, k)] = f(g.p_n[i], 0, 0);
   const Law law(header(), TableLaw(g, t));
-  for (double p : {1e3, 1.5e3, 2e3, 5e3, 3e4, 7e5, 1e6}) EXPECT_LT(relative(law.evaluate(p, 1e-6, 1e7).tau_s, f(p, 0, 0)), 1e-13);
+  for (double p : {1e3, 1.5e3, 2e3, 5e3, 3e4, 7e5, 1e6})
+    EXPECT_LT(relative(law.evaluate(p, 1e-6, 1e7).tau_s, f(p, 0, 0)), 1e-13);
 }
 
 TEST(TableLaw, RejectsBadGridsNamingTheField) {

@@ -30,7 +30,8 @@ struct Errors {
 
 Errors study(Fn f, std::size_t n) {
   const ValidityBox b = header().box;
-  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, n), log_spaced(b.R_a.min, b.R_a.max, n), log_spaced(b.E.min, b.E.max, n)};
+  TableGrid g{log_spaced(b.p_n.min, b.p_n.max, n), log_spaced(b.R_a.min, b.R_a.max, n),
+              log_spaced(b.E.min, b.E.max, n)};
   std::vector<double> t(g.size());
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < n; ++j)
@@ -57,7 +58,7 @@ TEST(TableResolution, PowerLawIsExactAndCurvedLawConvergesQuadratically) {
     const Errors pw = study(power, n), cv = study(curved, n);
     std::printf("| %zu^3 | %.1e | %.2e | %.2e | %.2e |\n", n, pw.max, cv.median, cv.p95, cv.max);
     EXPECT_LT(pw.max, 1e-13) << n;
-    EXPECT_LT(cv.max, previous / 3.0) << n;  // ~ h^2: halving the step divides the error by ~4
+    EXPECT_LT(cv.max, previous / 3.0) << n; // ~ h^2: halving the step divides the error by ~4
     previous = cv.max;
   }
   // The chosen default keeps the curved law within 1 % everywhere in the box.

@@ -15,29 +15,26 @@ namespace {
   const std::string where = " (friction_law_stick_slip returned '" + name + "', slip increment " +
                             friction_law::format_number(slip_increment) + " m)";
   switch (status) {
-    case FRICTION_LAW_OUT_OF_RANGE:
-      throw friction_law::InputError("contact pressure p (Pa)", pressure,
-                                     "the law's validity box under the error policy" + where);
-    case FRICTION_LAW_INVALID_INPUT:
-      throw friction_law::InputError("contact pressure p (Pa)", pressure,
-                                     "a point where the law is defined, with a valid committed state"
-                                     " and R_a, E > 0" + where);
-    case FRICTION_LAW_INVALID_ARGUMENT:
-      throw friction_law::InputError("contact pressure p (Pa)", pressure,
-                                     "any, with valid contact settings (policy, dynamic ratio, delta_min)" +
-                                         where);
-    case FRICTION_LAW_NUMERICAL_ERROR:
-      throw friction_law::NumericalError("friction at p = " + friction_law::format_number(pressure) +
-                                         " Pa overflowed" + where);
-    default:
-      throw std::runtime_error("friction at p = " + friction_law::format_number(pressure) + " Pa failed" +
-                               where);
+  case FRICTION_LAW_OUT_OF_RANGE:
+    throw friction_law::InputError("contact pressure p (Pa)", pressure,
+                                   "the law's validity box under the error policy" + where);
+  case FRICTION_LAW_INVALID_INPUT:
+    throw friction_law::InputError("contact pressure p (Pa)", pressure,
+                                   "a point where the law is defined, with a valid committed state"
+                                   " and R_a, E > 0" +
+                                       where);
+  case FRICTION_LAW_INVALID_ARGUMENT:
+    throw friction_law::InputError("contact pressure p (Pa)", pressure,
+                                   "any, with valid contact settings (policy, dynamic ratio, delta_min)" + where);
+  case FRICTION_LAW_NUMERICAL_ERROR:
+    throw friction_law::NumericalError("friction at p = " + friction_law::format_number(pressure) + " Pa overflowed" +
+                                       where);
+  default: throw std::runtime_error("friction at p = " + friction_law::format_number(pressure) + " Pa failed" + where);
   }
 }
 
 // No law: the tangential stress is zero and every closed increment slides freely.
-FrictionResponse frictionless(double pressure, double slip_increment,
-                              const friction_law_slip_state& committed) {
+FrictionResponse frictionless(double pressure, double slip_increment, const friction_law_slip_state& committed) {
   FrictionResponse r{};
   r.state = committed;
   r.state.elastic_slip[0] = r.state.elastic_slip[1] = 0.0;
@@ -58,12 +55,10 @@ FrictionSettings make_friction_settings(const friction_law_law* law, double R_a,
   return s;
 }
 
-FrictionResponse update_friction(const FrictionSettings& settings, double pressure,
-                                 double slip_increment, const friction_law_slip_state& committed) {
-  if (!std::isfinite(pressure))
-    throw friction_law::InputError("contact pressure p (Pa)", pressure, "finite");
-  if (!std::isfinite(slip_increment))
-    throw friction_law::InputError("slip increment (m)", slip_increment, "finite");
+FrictionResponse update_friction(const FrictionSettings& settings, double pressure, double slip_increment,
+                                 const friction_law_slip_state& committed) {
+  if (!std::isfinite(pressure)) throw friction_law::InputError("contact pressure p (Pa)", pressure, "finite");
+  if (!std::isfinite(slip_increment)) throw friction_law::InputError("slip increment (m)", slip_increment, "finite");
   if (settings.law == nullptr) return frictionless(pressure, slip_increment, committed);
 
   const friction_law_stick_slip_input in{pressure, {slip_increment, 0.0}, 0};
@@ -78,7 +73,7 @@ FrictionResponse update_friction(const FrictionSettings& settings, double pressu
   r.state = out.state;
   r.branch = out.branch;
   r.law_status = out.law_status;
-  r.mu = out.mu_s;  // the law at p, from the same call (0 when open)
+  r.mu = out.mu_s; // the law at p, from the same call (0 when open)
   r.dissipation_increment = out.dissipation_increment;
   return r;
 }

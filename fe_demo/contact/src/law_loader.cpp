@@ -64,8 +64,8 @@ LawHandle load_law(const std::string& path, bool with_limiting_displacement) {
   }
   const std::string text = without_limiting_displacement(read_text(path), path);
   const std::string origin = origin_of(path) + " (without delta_l)";
-  const int status = friction_law_load_string(text.data(), text.size(), origin.c_str(), &law,
-                                              message.data(), message.size());
+  const int status =
+      friction_law_load_string(text.data(), text.size(), origin.c_str(), &law, message.data(), message.size());
   return load_checked(status, law, message);
 }
 

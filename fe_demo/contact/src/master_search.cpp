@@ -1,7 +1,7 @@
 #include "fe_demo/contact/master_search.hpp"
 
-#include "quadratic_segment.hpp"
 #include "friction_law/errors/input_error.hpp"
+#include "quadratic_segment.hpp"
 
 #include <cmath>
 #include <optional>

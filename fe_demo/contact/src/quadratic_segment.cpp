@@ -31,8 +31,7 @@ double newton_step(const SegmentNodes<double>& nodes, const Vec2<double>& x, dou
 
 } // namespace
 
-std::optional<double> project_onto_segment(const SegmentNodes<double>& nodes, const Vec2<double>& x,
-                                           double xi_guess) {
+std::optional<double> project_onto_segment(const SegmentNodes<double>& nodes, const Vec2<double>& x, double xi_guess) {
   if (!std::isfinite(xi_guess)) return std::nullopt;
   double xi = xi_guess;
   double previous_step = std::numeric_limits<double>::infinity();

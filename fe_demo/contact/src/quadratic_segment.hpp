@@ -14,15 +14,12 @@
 
 namespace fe_demo::contact {
 
-template <Scalar T>
-using SegmentNodes = std::array<Vec2<T>, 3>; // start, end, mid
+template <Scalar T> using SegmentNodes = std::array<Vec2<T>, 3>; // start, end, mid
 
-template <Scalar S>
-std::array<S, 3> shape_values(const S& xi) {
+template <Scalar S> std::array<S, 3> shape_values(const S& xi) {
   return {(1.0 - xi) * (1.0 - 2.0 * xi), xi * (2.0 * xi - 1.0), 4.0 * xi * (1.0 - xi)};
 }
-template <Scalar S>
-std::array<S, 3> shape_derivatives(const S& xi) {
+template <Scalar S> std::array<S, 3> shape_derivatives(const S& xi) {
   return {4.0 * xi - 3.0, 4.0 * xi - 1.0, 4.0 - 8.0 * xi};
 }
 // Constant: the curve is quadratic.
@@ -34,16 +31,13 @@ Vec2<Product<S, T>> combine(const std::array<S, 3>& weights, const SegmentNodes<
   return weights[0] * nodes[0] + weights[1] * nodes[1] + weights[2] * nodes[2];
 }
 
-template <Scalar S, Scalar T>
-Vec2<Product<S, T>> segment_point(const SegmentNodes<T>& nodes, const S& xi) {
+template <Scalar S, Scalar T> Vec2<Product<S, T>> segment_point(const SegmentNodes<T>& nodes, const S& xi) {
   return combine(shape_values(xi), nodes);
 }
-template <Scalar S, Scalar T>
-Vec2<Product<S, T>> segment_derivative(const SegmentNodes<T>& nodes, const S& xi) {
+template <Scalar S, Scalar T> Vec2<Product<S, T>> segment_derivative(const SegmentNodes<T>& nodes, const S& xi) {
   return combine(shape_derivatives(xi), nodes);
 }
-template <Scalar T>
-Vec2<T> segment_second_derivative(const SegmentNodes<T>& nodes) {
+template <Scalar T> Vec2<T> segment_second_derivative(const SegmentNodes<T>& nodes) {
   return combine(shape_second_derivatives, nodes);
 }
 
@@ -52,10 +46,7 @@ Vec2<T> segment_second_derivative(const SegmentNodes<T>& nodes) {
 // master body (for a boundary traversed counter-clockwise around the body, turn the order
 // around: start and end swapped). The unit tangent is then dx/dxi/|dx/dxi| = (n_y, -n_x),
 // the same convention as the rigid surfaces.
-template <Scalar T>
-Vec2<T> segment_normal(const Vec2<T>& dx_dxi) {
-  return rotate_left(dx_dxi) / norm(dx_dxi);
-}
+template <Scalar T> Vec2<T> segment_normal(const Vec2<T>& dx_dxi) { return rotate_left(dx_dxi) / norm(dx_dxi); }
 
 // Residual of the closest-point condition, r(xi) = (x - x_m(xi)) . x_m'(xi), and its
 // derivative r'(xi) = -|x_m'|^2 + (x - x_m) . x_m''. -r' is the second derivative of half the
@@ -73,8 +64,7 @@ auto projection_slope(const SegmentNodes<T>& nodes, const Vec2<U>& x, const S& x
 // The parameter of the closest point of x on the (polynomially continued) curve, by Newton
 // from xi_guess, in doubles. May lie outside [0, 1]. nullopt when Newton does not converge
 // or ends on a point that is not a distance minimum (x beyond the centre of curvature).
-std::optional<double> project_onto_segment(const SegmentNodes<double>& nodes, const Vec2<double>& x,
-                                           double xi_guess);
+std::optional<double> project_onto_segment(const SegmentNodes<double>& nodes, const Vec2<double>& x, double xi_guess);
 
 // A start value for the projection: the projection of x onto the chord, clamped to [0, 1].
 double chord_guess(const SegmentNodes<double>& nodes, const Vec2<double>& x);

@@ -42,8 +42,8 @@ void store_force(const Vec2<D>& f, RigidContactResult& r) {
 }
 
 template <class Surface>
-RigidContactResult contact_point(const Surface& surface, const RigidContactInput& in,
-                                 const FrictionSettings& friction, const ContactPointState& committed) {
+RigidContactResult contact_point(const Surface& surface, const RigidContactInput& in, const FrictionSettings& friction,
+                                 const ContactPointState& committed) {
   validate(surface);
   validate_input(in);
   const Vec2<D> x{D::variable(in.x.x(), 0), D::variable(in.x.y(), 1)};
@@ -62,7 +62,7 @@ RigidContactResult contact_point(const Surface& surface, const RigidContactInput
     return r;
   }
 
-  const D pressure = normal_pressure(sp.gap, in.normal);  // < 0 only when held closed
+  const D pressure = normal_pressure(sp.gap, in.normal); // < 0 only when held closed
   const Vec2<double> relative_motion = to_vec2(in.x_start + in.rigid_increment);
   const D slip = dot(sp.tangent, x - relative_motion);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);

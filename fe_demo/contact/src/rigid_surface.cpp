@@ -27,10 +27,10 @@ void validate(const CylinderSurface& s) {
 void validate(const PlaneSurface& s) { require_finite("plane y (m)", s.y); }
 
 void throw_at_circle_centre(const Eigen::Vector2d& centre, double radius) {
-  throw friction_law::NumericalError(
-      "contact point at the centre (" + friction_law::format_number(centre.x()) + ", " +
-      friction_law::format_number(centre.y()) + ") m of a rigid circle of radius " +
-      friction_law::format_number(radius) + " m: the normal is undefined (penetration of a whole radius)");
+  throw friction_law::NumericalError("contact point at the centre (" + friction_law::format_number(centre.x()) + ", " +
+                                     friction_law::format_number(centre.y()) + ") m of a rigid circle of radius " +
+                                     friction_law::format_number(radius) +
+                                     " m: the normal is undefined (penetration of a whole radius)");
 }
 
 void require_finite_point(double x, double y) {

@@ -1,8 +1,8 @@
 #include "fe_demo/contact/segment_contact.hpp"
 
-#include "quadratic_segment.hpp"
 #include "fe_demo/contact/contact_activity.hpp"
 #include "friction_law/errors/input_error.hpp"
+#include "quadratic_segment.hpp"
 
 #include <cmath>
 #include <string>
@@ -69,14 +69,13 @@ double converged_projection(const SegmentContactInput& in) {
   const std::optional<double> xi = project_onto_segment(master, slave_point, in.master_xi_guess);
   if (!xi)
     throw friction_law::NumericalError(
-        "segment contact: no closest point of the slave point (" + friction_law::format_number(slave_point.x) +
-        ", " + friction_law::format_number(slave_point.y) + ") m on master segment " +
-        std::to_string(in.master_segment) + " from xi = " + friction_law::format_number(in.master_xi_guess));
+        "segment contact: no closest point of the slave point (" + friction_law::format_number(slave_point.x) + ", " +
+        friction_law::format_number(slave_point.y) + ") m on master segment " + std::to_string(in.master_segment) +
+        " from xi = " + friction_law::format_number(in.master_xi_guess));
   return *xi;
 }
 
-template <Scalar S>
-S reference_coordinate(const SegmentNodes<double>& X, double offset, const S& xi) {
+template <Scalar S> S reference_coordinate(const SegmentNodes<double>& X, double offset, const S& xi) {
   const Vec2<double> chord = X[1] - X[0];
   const Vec2<double> e = chord / norm(chord);
   return offset + dot(segment_point(X, xi) - X[0], e);
@@ -172,7 +171,7 @@ SegmentContactResult segment_contact_point(const SegmentContactInput& in, const 
     return r;
   }
 
-  const D pressure = normal_pressure(m.gap, in.normal);  // < 0 only when held closed
+  const D pressure = normal_pressure(m.gap, in.normal); // < 0 only when held closed
   const D slip = committed.active ? m.stretch * (m.coordinate - committed.master_coordinate) : D::constant(0.0);
   const FrictionResponse f = update_friction(friction, pressure.value, slip.value, committed.slip);
   const D tau = traction_dual(f, pressure, slip);

@@ -8,13 +8,9 @@
 
 namespace fe_demo::materials {
 
-double J2Parameters::shear_modulus() const {
-  return youngs_modulus / (2.0 * (1.0 + poisson_ratio));
-}
+double J2Parameters::shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 
-double J2Parameters::bulk_modulus() const {
-  return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio));
-}
+double J2Parameters::bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
 
 void validate(const J2Parameters& p) {
   friction_law::require_positive("E (Young's modulus, Pa)", p.youngs_modulus);
@@ -38,9 +34,8 @@ Matrix3 elastic_left_cauchy_green(const SpectralDecomposition& trial, const Matr
 }
 
 // dP/dF column by column: P = tau F^{-T}, tau = tau(eps_tr), eps_tr = 1/2 ln(F C_p^{-1} F^T).
-Tangent consistent_tangent(const J2Parameters& p, const RadialReturn& r,
-                           const SpectralDecomposition& trial, const Matrix3& F,
-                           const Matrix3& plastic_metric_inverse) {
+Tangent consistent_tangent(const J2Parameters& p, const RadialReturn& r, const SpectralDecomposition& trial,
+                           const Matrix3& F, const Matrix3& plastic_metric_inverse) {
   const Matrix3 F_inv_T = F.inverse().transpose();
   const Matrix3 FCp = F * plastic_metric_inverse;
   Tangent tangent;
@@ -50,8 +45,7 @@ Tangent consistent_tangent(const J2Parameters& p, const RadialReturn& r,
       const Matrix3 db = dF * FCp.transpose() + FCp * dF.transpose();
       const Matrix3 de = 0.5 * log_derivative(trial, db);
       const Matrix3 dtau = apply_consistent_tangent(p.shear_modulus(), p.bulk_modulus(), r, de);
-      set_tangent_column(tangent, k, l,
-                         dtau * F_inv_T - r.kirchhoff * F_inv_T * dF.transpose() * F_inv_T);
+      set_tangent_column(tangent, k, l, dtau * F_inv_T - r.kirchhoff * F_inv_T * dF.transpose() * F_inv_T);
     }
   return tangent;
 }
@@ -77,8 +71,7 @@ J2Response update(const J2Parameters& p, const J2State& committed, const Matrix3
   Matrix3 b_trial = F * Cp_inv * F.transpose();
   b_trial = 0.5 * (b_trial + b_trial.transpose()); // symmetric to round-off for the solver
   const SpectralDecomposition trial = decompose_symmetric(b_trial);
-  const Matrix3 trial_log_strain =
-      compose(trial.vectors, 0.5 * trial.values.array().log().matrix());
+  const Matrix3 trial_log_strain = compose(trial.vectors, 0.5 * trial.values.array().log().matrix());
 
   const RadialReturn r = radial_return(p.shear_modulus(), p.bulk_modulus(), p.hardening,
                                        committed.accumulated_plastic_strain, trial_log_strain);
@@ -92,8 +85,7 @@ J2Response update(const J2Parameters& p, const J2State& committed, const Matrix3
   if (r.plastic) {
     // C_p^{-1} = F^{-1} b_e F^{-T} (b_e = F C_p^{-1} F^T solved for C_p^{-1}).
     const Matrix3 F_inv = F.inverse();
-    const Matrix3 Cp_new = F_inv * elastic_left_cauchy_green(trial, r.elastic_strain) *
-                           F_inv.transpose();
+    const Matrix3 Cp_new = F_inv * elastic_left_cauchy_green(trial, r.elastic_strain) * F_inv.transpose();
     out.trial.plastic_metric_inverse = 0.5 * (Cp_new + Cp_new.transpose());
   } else {
     out.trial.plastic_metric_inverse = Cp_inv;

@@ -6,16 +6,13 @@
 
 namespace fe_demo::materials {
 
-NeoHookeanParameters NeoHookeanParameters::from_poisson(double shear_modulus,
-                                                        double poisson_ratio) {
+NeoHookeanParameters NeoHookeanParameters::from_poisson(double shear_modulus, double poisson_ratio) {
   friction_law::require_positive("G (shear modulus, Pa)", shear_modulus);
   friction_law::require_open_range("nu (Poisson's ratio)", poisson_ratio, -1.0, 0.5);
   return {shear_modulus, 2.0 * shear_modulus * poisson_ratio / (1.0 - 2.0 * poisson_ratio)};
 }
 
-double NeoHookeanParameters::bulk_modulus() const {
-  return lame_lambda + 2.0 * shear_modulus / 3.0;
-}
+double NeoHookeanParameters::bulk_modulus() const { return lame_lambda + 2.0 * shear_modulus / 3.0; }
 
 void validate(const NeoHookeanParameters& p) {
   friction_law::require_positive("G (shear modulus, Pa)", p.shear_modulus);
@@ -24,17 +21,13 @@ void validate(const NeoHookeanParameters& p) {
                                    "finite and > -2G/3 (positive bulk modulus)");
 }
 
-NeoHookeanParameters polyurethane_pad() {
-  return NeoHookeanParameters::from_poisson(4.52e6, 0.49);
-}
+NeoHookeanParameters polyurethane_pad() { return NeoHookeanParameters::from_poisson(4.52e6, 0.49); }
 
 namespace {
 
-template <typename Derived>
-void require_finite(const Eigen::MatrixBase<Derived>& A, double J) {
+template <typename Derived> void require_finite(const Eigen::MatrixBase<Derived>& A, double J) {
   if (!A.allFinite())
-    throw friction_law::NumericalError("neo-Hookean pad: stress overflows at J = " +
-                                       friction_law::format_number(J) +
+    throw friction_law::NumericalError("neo-Hookean pad: stress overflows at J = " + friction_law::format_number(J) +
                                        " (element nearly collapsed)");
 }
 
@@ -44,8 +37,7 @@ double strain_energy(const NeoHookeanParameters& p, const Matrix3& F) {
   validate(p);
   const double lnJ = std::log(require_positive_jacobian(F));
   const double G = p.shear_modulus;
-  return 0.5 * G * ((F.transpose() * F).trace() - 3.0) - G * lnJ +
-         0.5 * p.lame_lambda * lnJ * lnJ;
+  return 0.5 * G * ((F.transpose() * F).trace() - 3.0) - G * lnJ + 0.5 * p.lame_lambda * lnJ * lnJ;
 }
 
 NeoHookeanResponse evaluate(const NeoHookeanParameters& p, const Matrix3& F) {

@@ -13,8 +13,7 @@ Matrix3 deviator(const Matrix3& A) { return A - A.trace() / 3.0 * Matrix3::Ident
 // Solves q_tr - 3 G dg - sigma_y(eps_p + dg) = 0 for dg in [0, q_tr / (3G)]. The residual is
 // decreasing in dg (hardening slope >= 0), positive at 0 and negative at the upper end, so
 // Newton safeguarded by bisection always converges, however large the step.
-double solve_multiplier(double G, const VoceHardening& h, double eps_p, double q_tr,
-                        int& iterations) {
+double solve_multiplier(double G, const VoceHardening& h, double eps_p, double q_tr, int& iterations) {
   double lo = 0.0, hi = q_tr / (3.0 * G), dg = 0.0;
   const double tol = 1e-12 * q_tr;
   for (iterations = 1; iterations <= 100; ++iterations) {
@@ -53,8 +52,7 @@ RadialReturn radial_return(double G, double K, const VoceHardening& h, double ep
 
 Matrix3 apply_consistent_tangent(double G, double K, const RadialReturn& r, const Matrix3& de) {
   Matrix3 dtau = 2.0 * G * r.a * deviator(de) + K * de.trace() * Matrix3::Identity();
-  if (r.plastic)
-    dtau += 6.0 * G * G * r.c * (r.flow_direction.cwiseProduct(de).sum()) * r.flow_direction;
+  if (r.plastic) dtau += 6.0 * G * G * r.c * (r.flow_direction.cwiseProduct(de).sum()) * r.flow_direction;
   return dtau;
 }
 

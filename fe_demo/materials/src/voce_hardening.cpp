@@ -7,9 +7,7 @@
 
 namespace fe_demo::materials {
 
-double VoceHardening::flow_stress(double eps_p) const {
-  return sigma_0 + Q * (-std::expm1(-b * eps_p));
-}
+double VoceHardening::flow_stress(double eps_p) const { return sigma_0 + Q * (-std::expm1(-b * eps_p)); }
 
 double VoceHardening::slope(double eps_p) const { return Q * b * std::exp(-b * eps_p); }
 
@@ -39,15 +37,13 @@ double solve_growth(double target) {
 VoceHardening fit_voce_to_tensile_test(const TensileData& d) {
   friction_law::require_positive("E (Young's modulus, Pa)", d.youngs_modulus);
   friction_law::require_positive("yield stress (Pa)", d.yield_stress);
-  friction_law::require_open_range("uniform elongation (engineering)", d.uniform_elongation,
-                                   0.0, 1.0);
+  friction_law::require_open_range("uniform elongation (engineering)", d.uniform_elongation, 0.0, 1.0);
   const double eps_u = std::log1p(d.uniform_elongation);
   const double sigma_u = d.ultimate_strength * (1.0 + d.uniform_elongation);
   // The UTS must lie above the yield stress in engineering terms too, else no Voce curve
   // starting at sigma_0 reaches it.
   friction_law::require_in_range("ultimate strength (engineering, Pa)", d.ultimate_strength,
-                                 d.yield_stress * std::exp(-eps_u) * (1.0 + 1e-12),
-                                 d.youngs_modulus);
+                                 d.yield_stress * std::exp(-eps_u) * (1.0 + 1e-12), d.youngs_modulus);
   const double eps_pu = eps_u - sigma_u / d.youngs_modulus;
   friction_law::require_positive("plastic strain at the UTS (eps_u - sigma_u/E)", eps_pu);
   const double H = sigma_u / (1.0 - sigma_u / d.youngs_modulus);
@@ -55,10 +51,9 @@ VoceHardening fit_voce_to_tensile_test(const TensileData& d) {
   // (e^y - 1)/y = (sigma_u - sigma_0)/(H eps_pu), y = b eps_pu.
   const double target = (sigma_u - d.yield_stress) / (H * eps_pu);
   if (!(target > 1.0))
-    throw friction_law::InputError(
-        "uniform elongation (engineering)", d.uniform_elongation,
-        "small enough that the Considere slope is reachable by a saturating law: "
-        "(sigma_u - sigma_0) > H eps_pu");
+    throw friction_law::InputError("uniform elongation (engineering)", d.uniform_elongation,
+                                   "small enough that the Considere slope is reachable by a saturating law: "
+                                   "(sigma_u - sigma_0) > H eps_pu");
   const double y = solve_growth(target);
   const double b = y / eps_pu;
   return {d.yield_stress, H * std::exp(y) / b, b};

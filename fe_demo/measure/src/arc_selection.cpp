@@ -42,7 +42,7 @@ double median(std::vector<double> v) {
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
-}  // namespace
+} // namespace
 
 Eigen::VectorXd local_curvatures(const Points& polyline, int stencil) {
   const Eigen::Index n = polyline.cols();
@@ -94,4 +94,4 @@ ArcSelection select_constant_curvature_arc(const Points& polyline, const ArcSele
                       *std::max_element(run.begin(), run.end())};
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

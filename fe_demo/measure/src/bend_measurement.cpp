@@ -4,11 +4,13 @@
 
 namespace fe_demo::measure {
 
-CircleFit fit_bend_arc(const Points& midline, std::size_t first, std::size_t last, const BendMeasurementOptions& options) {
+CircleFit fit_bend_arc(const Points& midline, std::size_t first, std::size_t last,
+                       const BendMeasurementOptions& options) {
   if (last < first + 2 || last >= static_cast<std::size_t>(midline.cols()))
     throw FitError("bend arc: points " + std::to_string(first) + ".." + std::to_string(last) +
                    " must be at least 3 of the polyline's " + std::to_string(midline.cols()));
-  const Points selected = midline.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(last - first + 1));
+  const Points selected =
+      midline.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(last - first + 1));
   return options.centre_on_axis ? fit_circle_centre_on_axis(selected, options.axis_x) : fit_circle(selected);
 }
 
@@ -17,4 +19,4 @@ BendMeasurement measure_bend_radius(const Points& midline, const BendMeasurement
   return BendMeasurement{arc, fit_bend_arc(midline, arc.first, arc.last, options)};
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

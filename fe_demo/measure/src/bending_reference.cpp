@@ -19,7 +19,7 @@ void require_material(const BendingMaterial& m) {
     throw std::invalid_argument("bending reference: Poisson's ratio must lie in (-1, 0.5)");
   }
 }
-}  // namespace
+} // namespace
 
 double plane_strain_modulus(const BendingMaterial& m) {
   return m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
@@ -74,4 +74,4 @@ double punch_radius_for_springback(double springback_radius_target, double thick
   return loaded_radius_for_springback(springback_radius_target, thickness, m) - 0.5 * thickness;
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

@@ -14,7 +14,7 @@ namespace {
 // Below this ratio of the smallest to the largest principal extent, the points are a line to
 // double precision: a circle through them would have a radius beyond ~1e9 times their extent.
 constexpr double collinear_extent_ratio = 1e-9;
-}  // namespace
+} // namespace
 
 void require_fittable(const Points& points, std::size_t minimum) {
   const auto n = static_cast<std::size_t>(points.cols());
@@ -47,7 +47,7 @@ double arc_angle(const Points& points, const Eigen::Vector2d& centre) {
   if (phi.size() < 2) return 0.0;
   std::sort(phi.begin(), phi.end());
   constexpr double two_pi = 2.0 * std::numbers::pi;
-  double largest_gap = phi.front() + two_pi - phi.back();  // the gap across ±π
+  double largest_gap = phi.front() + two_pi - phi.back(); // the gap across ±π
   for (std::size_t i = 1; i < phi.size(); ++i) largest_gap = std::max(largest_gap, phi[i] - phi[i - 1]);
   return two_pi - largest_gap;
 }
@@ -57,4 +57,4 @@ CircleFit evaluate_fit(const Points& points, const Circle& circle, int iteration
                    arc_angle(points, circle.centre), iterations};
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

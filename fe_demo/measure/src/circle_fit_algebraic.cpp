@@ -13,9 +13,9 @@ namespace {
 
 struct Normalised {
   Eigen::Vector2d centroid;
-  double scale;        // RMS distance of the points from the centroid
-  Points u;            // (p − centroid)/scale
-  Eigen::RowVectorXd z;  // |u|², whose mean is 1 by construction
+  double scale;         // RMS distance of the points from the centroid
+  Points u;             // (p − centroid)/scale
+  Eigen::RowVectorXd z; // |u|², whose mean is 1 by construction
 };
 
 Normalised normalise(const Points& points) {
@@ -41,7 +41,7 @@ Circle circle_from_algebraic(const Normalised& n, double a, double b, double c, 
   return Circle{n.centroid + n.scale * centre_u, n.scale * std::sqrt(r2)};
 }
 
-}  // namespace
+} // namespace
 
 Circle kasa_fit(const Points& points) {
   require_fittable(points);
@@ -70,8 +70,8 @@ Circle taubin_fit(const Points& points) {
   const Eigen::Matrix3d constraint = Eigen::Vector3d(4.0 * z_mean, 1.0, 1.0).asDiagonal();
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> eig(moments, constraint);
   if (eig.info() != Eigen::Success) throw FitError("circle fit: Taubin eigenproblem failed");
-  const Eigen::Vector3d v = eig.eigenvectors().col(0);  // eigenvalues come sorted ascending
+  const Eigen::Vector3d v = eig.eigenvectors().col(0); // eigenvalues come sorted ascending
   return circle_from_algebraic(n, v(0), v(1), v(2), -v(0) * z_mean);
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

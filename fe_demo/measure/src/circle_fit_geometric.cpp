@@ -17,12 +17,13 @@ void distance_row(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double& d,
   dir = d > 0.0 ? Eigen::Vector2d(delta / d) : Eigen::Vector2d::Zero();
 }
 
-}  // namespace
+} // namespace
 
 CircleFit refine_geometric(const Points& points, const Circle& start, const GeometricFitOptions& options) {
   require_fittable(points);
   Eigen::Vector3d p(start.centre(0), start.centre(1), start.radius);
-  auto residuals = [&points](const Eigen::Vector3d& q, Eigen::VectorXd& r, Eigen::Matrix<double, Eigen::Dynamic, 3>& jac) {
+  auto residuals = [&points](const Eigen::Vector3d& q, Eigen::VectorXd& r,
+                             Eigen::Matrix<double, Eigen::Dynamic, 3>& jac) {
     r.resize(points.cols());
     jac.resize(points.cols(), 3);
     for (Eigen::Index i = 0; i < points.cols(); ++i) {
@@ -79,9 +80,9 @@ CircleFit fit_circle_centre_on_axis(const Points& points, double axis_x, bool re
       jac.row(i) << -dir(1), -1.0;
     }
   };
-  const auto lm = detail::levenberg_marquardt<2>(p, residuals, options.max_iterations, options.step_tolerance,
-                                                 linear.radius);
+  const auto lm =
+      detail::levenberg_marquardt<2>(p, residuals, options.max_iterations, options.step_tolerance, linear.radius);
   return evaluate_fit(points, Circle{Eigen::Vector2d(axis_x, p(0)), std::abs(p(1))}, lm.iterations);
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

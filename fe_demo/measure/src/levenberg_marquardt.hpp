@@ -44,10 +44,10 @@ LmResult levenberg_marquardt(Eigen::Matrix<double, K, 1>& p, Residuals&& residua
       if (done) return {it + 1};
     } else {
       lambda *= 10.0;
-      if (lambda > 1e12) return {it + 1};  // no downhill step left: p is a minimum to rounding
+      if (lambda > 1e12) return {it + 1}; // no downhill step left: p is a minimum to rounding
     }
   }
   return {it};
 }
 
-}  // namespace fe_demo::measure::detail
+} // namespace fe_demo::measure::detail

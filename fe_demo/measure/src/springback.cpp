@@ -15,7 +15,7 @@ Points as_points(const Midline& midline) {
   return pts;
 }
 
-}  // namespace
+} // namespace
 
 FormedArc formed_arc(const Midline& midline) {
   if (midline.size() < 5) return {};
@@ -23,7 +23,7 @@ FormedArc formed_arc(const Midline& midline) {
     const BendMeasurement m = measure_bend_radius(as_points(midline));
     return {true, m.arc.first, m.arc.last, m.fit.circle.radius, m.fit.arc_angle};
   } catch (const std::exception&) {
-    return {};  // no curved arc: reported as null
+    return {}; // no curved arc: reported as null
   }
 }
 
@@ -47,4 +47,4 @@ void Springback::measure_released(Midline midline) {
   reselected_radius_ = formed_arc(released_).radius;
 }
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

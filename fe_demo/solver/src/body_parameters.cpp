@@ -48,4 +48,4 @@ void PadParameters::parse_parameters(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -26,4 +26,4 @@ void BoundaryParameters::parse_parameters(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -7,8 +7,8 @@
 #include "fe_demo/solver/problem.hpp"
 
 #include "fe_demo/materials/tensor.hpp"
-#include "friction_law/errors/input_error.hpp"
 #include "fe_demo/solver/mesh.hpp"
+#include "friction_law/errors/input_error.hpp"
 
 #include <deal.II/fe/fe_values.h>
 
@@ -33,7 +33,9 @@ Matrix2d deformation_gradient(const dealii::FEValues<2>& fev, const std::vector<
 }
 
 // grad N_i : M for the vector shape function e_c (x) grad N.
-double contract(const dealii::Tensor<1, 2>& g, unsigned c, const Matrix2d& M) { return M(c, 0) * g[0] + M(c, 1) * g[1]; }
+double contract(const dealii::Tensor<1, 2>& g, unsigned c, const Matrix2d& M) {
+  return M(c, 0) * g[0] + M(c, 1) * g[1];
+}
 
 // grad N_i : A : grad N_j with A(2i+j, 2k+l) = dP_ij/dF_kl.
 double contract(const dealii::Tensor<1, 2>& gi, unsigned ci, const Eigen::Matrix4d& A, const dealii::Tensor<1, 2>& gj,
@@ -65,21 +67,22 @@ struct PadPoint {
 PadPoint pad_point(double G, const Matrix2d& F) {
   PadPoint p;
   p.J = F.determinant();
-  if (!(p.J > 0.0) || !std::isfinite(p.J)) throw friction_law::NumericalError("pad: det F = " + std::to_string(p.J) + " <= 0 (inverted element)");
+  if (!(p.J > 0.0) || !std::isfinite(p.J))
+    throw friction_law::NumericalError("pad: det F = " + std::to_string(p.J) + " <= 0 (inverted element)");
   const Matrix2d Finv = F.inverse();
   const Matrix2d FinvT = Finv.transpose();
   p.P_dev = G * (F - FinvT);
   const Eigen::Matrix4d dFinvT = inverse_transpose_derivative(Finv);
   p.A_dev = G * (Eigen::Matrix4d::Identity() - dFinvT);
   p.JFinvT = p.J * FinvT;
-  Eigen::Vector4d vecFinvT;  // row-major flattening, like the tangent's index pairs
+  Eigen::Vector4d vecFinvT; // row-major flattening, like the tangent's index pairs
   for (unsigned i = 0; i < 2; ++i)
     for (unsigned j = 0; j < 2; ++j) vecFinvT(2 * i + j) = FinvT(i, j);
   p.A_J = p.J * (vecFinvT * vecFinvT.transpose() + dFinvT);
   return p;
 }
 
-}  // namespace
+} // namespace
 
 void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_matrix) {
   dealii::FEValues<2> fev(fe_, cell_quadrature_, dealii::update_gradients | dealii::update_JxW_values);
@@ -99,7 +102,7 @@ void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_ma
         assemble_strip_cell(fev, cell->active_cell_index(), u_local, k, r, with_matrix);
       else
         assemble_pad_cell(fev, u_local, k, r, with_matrix);
-    } catch (const std::exception& e) {  // say where, so a failing scene can be diagnosed
+    } catch (const std::exception& e) { // say where, so a failing scene can be diagnosed
       std::ostringstream where;
       where << e.what() << " in the cell at (" << cell->center() << ") of material " << cell->material_id();
       throw friction_law::NumericalError(where.str());
@@ -109,8 +112,9 @@ void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_ma
   }
 }
 
-void ContactProblem::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigned cell_index, const std::vector<double>& u_local,
-                                         dealii::FullMatrix<double>& k, dealii::Vector<double>& r, bool with_matrix) {
+void ContactProblem::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigned cell_index,
+                                         const std::vector<double>& u_local, dealii::FullMatrix<double>& k,
+                                         dealii::Vector<double>& r, bool with_matrix) {
   const unsigned n = fe_.n_dofs_per_cell();
   std::vector<unsigned> comp(n);
   for (unsigned i = 0; i < n; ++i) comp[i] = fe_.system_to_component_index(i).first;
@@ -131,7 +135,8 @@ void ContactProblem::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigne
 }
 
 void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std::vector<double>& u_local,
-                                       dealii::FullMatrix<double>& k, dealii::Vector<double>& r, bool with_matrix) const {
+                                       dealii::FullMatrix<double>& k, dealii::Vector<double>& r,
+                                       bool with_matrix) const {
   const unsigned n = fe_.n_dofs_per_cell(), nq = fev.n_quadrature_points;
   std::vector<unsigned> comp(n);
   for (unsigned i = 0; i < n; ++i) comp[i] = fe_.system_to_component_index(i).first;
@@ -174,4 +179,4 @@ void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std
       for (unsigned j = 0; j < n; ++j) k(i, j) += d2U(Jbar) * Gi[i] * Gi[j] / volume;
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

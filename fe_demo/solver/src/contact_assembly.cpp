@@ -14,15 +14,12 @@ namespace fe_demo::solver {
 namespace {
 
 // Quadratic shape functions of a face, nodes ordered start, end, mid; xi in [0, 1].
-std::array<double, 3> face_shape(double xi) {
-  return {(1 - xi) * (1 - 2 * xi), xi * (2 * xi - 1), 4 * xi * (1 - xi)};
-}
+std::array<double, 3> face_shape(double xi) { return {(1 - xi) * (1 - 2 * xi), xi * (2 * xi - 1), 4 * xi * (1 - xi)}; }
 
 using Tool = std::variant<contact::PunchSurface, contact::CylinderSurface, contact::PlaneSurface>;
 
 // What a point keeps of a kernel's result: the trial state and the numbers the tables report.
-template <class Result>
-void record(ContactPoint& p, const Result& res) {
+template <class Result> void record(ContactPoint& p, const Result& res) {
   p.trial = res.trial;
   p.gap = res.gap;
   p.pressure = res.pressure;
@@ -36,24 +33,26 @@ void record(ContactPoint& p, const Result& res) {
 Tool current_tool(const ToolParameters& tool, const Eigen::Vector2d& displacement) {
   const Eigen::Vector2d p = Eigen::Vector2d(tool.position[0], tool.position[1]) + displacement;
   switch (tool.shape) {
-    case ToolShape::punch: return contact::PunchSurface{tool.radius, p.y()};
-    case ToolShape::cylinder: return contact::CylinderSurface{p, tool.radius};
-    default: return contact::PlaneSurface{p.y()};
+  case ToolShape::punch: return contact::PunchSurface{tool.radius, p.y()};
+  case ToolShape::cylinder: return contact::CylinderSurface{p, tool.radius};
+  default: return contact::PlaneSurface{p.y()};
   }
 }
 
-}  // namespace
+} // namespace
 
-std::vector<Eigen::Vector2d> ContactProblem::current_nodes(const ContactFace& f, const dealii::Vector<double>& u) const {
+std::vector<Eigen::Vector2d> ContactProblem::current_nodes(const ContactFace& f,
+                                                           const dealii::Vector<double>& u) const {
   std::vector<Eigen::Vector2d> x(3);
-  for (unsigned a = 0; a < 3; ++a) x[a] = f.reference_nodes[a] + Eigen::Vector2d(u(f.dofs[2 * a]), u(f.dofs[2 * a + 1]));
+  for (unsigned a = 0; a < 3; ++a)
+    x[a] = f.reference_nodes[a] + Eigen::Vector2d(u(f.dofs[2 * a]), u(f.dofs[2 * a + 1]));
   return x;
 }
 
 // While the strip is released both penalties fall to zero with the release (penalty_scale()).
 void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
   const double scale = penalty_scale(load);
-  if (scale <= 0.0) {  // the end of the release: the strip is free
+  if (scale <= 0.0) { // the end of the release: the strip is free
     for (auto* points : {&rigid_points_, &slave_points_})
       for (auto& p : *points) {
         p.trial = contact::released(p.committed);
@@ -84,18 +83,20 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     const auto x = current_nodes(face, u);
     const auto x0 = current_nodes(face, committed_solution_);
     const auto N = face_shape(face_quadrature_.point(p.q)[0]);
-    contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight,
-                                  normal, activity_of(p)};
+    contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight, normal,
+                                  activity_of(p)};
     for (unsigned a = 0; a < 3; ++a) {
       in.x += N[a] * x[a];
       in.x_start += N[a] * x0[a];
     }
     const auto& friction = p.frictional && !load.releasing ? rigid_friction_.settings : frictionless;
-    const auto res = std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
+    const auto res =
+        std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
     record(p, res);
-    p.current_weight = p.weight;  // the rigid pair integrates over the strip's reference length
+    p.current_weight = p.weight; // the rigid pair integrates over the strip's reference length
     p.position = in.x;
-    p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
+    p.reference_position =
+        N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
     if (!res.active) continue;
     contact_on_body_ += res.force;
     k = 0;
@@ -129,9 +130,10 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
     const double xi = face_quadrature_.point(p.q)[0];
     const auto N = face_shape(xi);
     p.position = N[0] * xs[0] + N[1] * xs[1] + N[2] * xs[2];
-    p.reference_position = N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
+    p.reference_position =
+        N[0] * face.reference_nodes[0] + N[1] * face.reference_nodes[1] + N[2] * face.reference_nodes[2];
     const auto hit = contact::find_master_segment(p.position, segments);
-    if (hit.index < 0) {  // beyond the master's ends: open, spring released
+    if (hit.index < 0) { // beyond the master's ends: open, spring released
       p.trial = contact::released(p.committed);
       p.active = false;
       p.has_partner = false;
@@ -140,17 +142,18 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
       continue;
     }
     const ContactFace& master = master_faces_[static_cast<unsigned>(hit.index)];
-    const contact::SegmentContactInput in{{xs[0], xs[1], xs[2]},
-                                          {face.reference_nodes[0], face.reference_nodes[1], face.reference_nodes[2]},
-                                          xi,
-                                          segments[static_cast<unsigned>(hit.index)],
-                                          {master.reference_nodes[0], master.reference_nodes[1], master.reference_nodes[2]},
-                                          master.arc_offset,
-                                          hit.index,
-                                          hit.xi,
-                                          p.weight,
-                                          normal,
-                                          activity_of(p)};
+    const contact::SegmentContactInput in{
+        {xs[0], xs[1], xs[2]},
+        {face.reference_nodes[0], face.reference_nodes[1], face.reference_nodes[2]},
+        xi,
+        segments[static_cast<unsigned>(hit.index)],
+        {master.reference_nodes[0], master.reference_nodes[1], master.reference_nodes[2]},
+        master.arc_offset,
+        hit.index,
+        hit.xi,
+        p.weight,
+        normal,
+        activity_of(p)};
     const auto res = contact::segment_contact_point(in, friction, p.committed);
     record(p, res);
     p.current_weight = res.current_weight;
@@ -171,4 +174,4 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
   }
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

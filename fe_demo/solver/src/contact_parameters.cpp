@@ -29,13 +29,14 @@ std::string as_text(double value) {
   return out.str();
 }
 
-}  // namespace
+} // namespace
 
 FrictionParameters::FrictionParameters() : delta_min(c_api_delta_min()) {}
 
 void FrictionParameters::declare_parameters(dealii::ParameterHandler& prm) {
   prm.enter_subsection("Friction");
-  prm.declare_entry("law", "none", Anything(), "law file (docs/law-file.md), relative to the scene file; none: frictionless");
+  prm.declare_entry("law", "none", Anything(),
+                    "law file (docs/law-file.md), relative to the scene file; none: frictionless");
   prm.declare_entry("limiting displacement", "true", Bool(),
                     "false: the law's delta_l is dropped and the stick spring is tau_s/delta_min");
   prm.declare_entry("delta_min", as_text(c_api_delta_min()), Double(1e-12, 1e-3),
@@ -62,8 +63,9 @@ void FrictionParameters::parse_parameters(dealii::ParameterHandler& prm, const s
 
 void PenaltyParameters::declare_parameters(dealii::ParameterHandler& prm) {
   prm.declare_entry("penalty", "1e13", Double(1.0, max_penalty), "epsilon_N [Pa/m]");
-  prm.declare_entry("penalty smoothing", "0", Double(0.0, max_length),
-                    "s [m]: the pressure rises as a C1 quadratic over the first s of penetration (0: the plain penalty)");
+  prm.declare_entry(
+      "penalty smoothing", "0", Double(0.0, max_length),
+      "s [m]: the pressure rises as a C1 quadratic over the first s of penetration (0: the plain penalty)");
 }
 
 void PenaltyParameters::parse_parameters(dealii::ParameterHandler& prm) {
@@ -80,7 +82,8 @@ void RigidContactParameters::declare_parameters(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
-void RigidContactParameters::parse_parameters(dealii::ParameterHandler& prm, const std::filesystem::path& scene_folder) {
+void RigidContactParameters::parse_parameters(dealii::ParameterHandler& prm,
+                                              const std::filesystem::path& scene_folder) {
   prm.enter_subsection("Rigid contact");
   frictional_boundaries = id_list(prm.get("frictional boundaries"));
   frictionless_boundaries = id_list(prm.get("frictionless boundaries"));
@@ -98,7 +101,8 @@ void DeformableContactParameters::declare_parameters(dealii::ParameterHandler& p
   prm.leave_subsection();
 }
 
-void DeformableContactParameters::parse_parameters(dealii::ParameterHandler& prm, const std::filesystem::path& scene_folder) {
+void DeformableContactParameters::parse_parameters(dealii::ParameterHandler& prm,
+                                                   const std::filesystem::path& scene_folder) {
   prm.enter_subsection("Deformable contact");
   slave_boundary = prm.get_integer("slave boundary");
   master_boundary = prm.get_integer("master boundary");
@@ -109,4 +113,4 @@ void DeformableContactParameters::parse_parameters(dealii::ParameterHandler& prm
     throw SceneError("Deformable contact: give both slave boundary and master boundary, or neither");
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -11,11 +11,12 @@ namespace {
 
 void check(long status, const char* what) {
   if (status == UMFPACK_OK) return;
-  if (status == UMFPACK_WARNING_singular_matrix) throw std::runtime_error(std::string(what) + ": the tangent is singular");
+  if (status == UMFPACK_WARNING_singular_matrix)
+    throw std::runtime_error(std::string(what) + ": the tangent is singular");
   throw std::runtime_error(std::string(what) + ": UMFPACK status " + std::to_string(status));
 }
 
-}  // namespace
+} // namespace
 
 DirectSolver::DirectSolver() : control_(UMFPACK_CONTROL) { umfpack_dl_defaults(control_.data()); }
 
@@ -35,7 +36,8 @@ void DirectSolver::free_symbolic() {
 }
 
 bool DirectSolver::same_pattern(const dealii::SparsityPattern& p) const {
-  if (symbolic_ == nullptr || row_start_.size() != p.n_rows() + 1 || value_.size() != p.n_nonzero_elements()) return false;
+  if (symbolic_ == nullptr || row_start_.size() != p.n_rows() + 1 || value_.size() != p.n_nonzero_elements())
+    return false;
   for (unsigned r = 0; r < p.n_rows(); ++r) {
     if (static_cast<std::size_t>(row_start_[r + 1] - row_start_[r]) != p.row_length(r)) return false;
     for (auto it = p.begin(r); it != p.end(r); ++it)
@@ -78,14 +80,16 @@ void DirectSolver::factorize(const dealii::SparseMatrix<double>& A) {
   for (unsigned r = 0; r < A.m(); ++r)
     for (auto it = A.begin(r); it != A.end(r); ++it) stored[k++] = it->value();
   for (std::size_t i = 0; i < value_.size(); ++i) value_[i] = stored[source_[i]];
-  if (new_pattern) {  // with the values, so that the strategy can see which diagonal entries are zero
+  if (new_pattern) { // with the values, so that the strategy can see which diagonal entries are zero
     const auto n = static_cast<std::int64_t>(p.n_rows());
-    check(umfpack_dl_symbolic(n, n, row_start_.data(), column_.data(), value_.data(), &symbolic_, control_.data(), nullptr),
+    check(umfpack_dl_symbolic(n, n, row_start_.data(), column_.data(), value_.data(), &symbolic_, control_.data(),
+                              nullptr),
           "UMFPACK symbolic analysis");
     ++symbolic_analyses_;
   }
   free_numeric();
-  check(umfpack_dl_numeric(row_start_.data(), column_.data(), value_.data(), symbolic_, &numeric_, control_.data(), nullptr),
+  check(umfpack_dl_numeric(row_start_.data(), column_.data(), value_.data(), symbolic_, &numeric_, control_.data(),
+                           nullptr),
         "UMFPACK factorisation");
 }
 
@@ -98,4 +102,4 @@ void DirectSolver::solve(dealii::Vector<double>& b) const {
         "UMFPACK solve");
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -21,4 +21,4 @@ void DiscretisationParameters::parse_parameters(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

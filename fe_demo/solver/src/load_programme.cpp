@@ -11,9 +11,7 @@
 namespace fe_demo::solver {
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
   LoadState l = b;
@@ -23,7 +21,7 @@ LoadState interpolate(const LoadState& a, const LoadState& b, double s) {
   return l;
 }
 
-}  // namespace
+} // namespace
 
 void ContactProblem::report_progress(unsigned stage, double fraction, unsigned iterations) const {
   // Progress through the whole programme (stages and release count equally): the ETA follows
@@ -32,8 +30,8 @@ void ContactProblem::report_progress(unsigned stage, double fraction, unsigned i
   const double done = std::min(1.0, (stage - 1 + fraction) / parts);
   const double elapsed = now() - start_time_;
   const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
-  std::fprintf(stderr, "\r[%s] stage %u %5.1f %%  step %u  Newton %2u  elapsed %5.0f s  ETA %5.0f s ", scene_.name.c_str(),
-               stage, 100.0 * fraction, step_count_, iterations, elapsed, eta);
+  std::fprintf(stderr, "\r[%s] stage %u %5.1f %%  step %u  Newton %2u  elapsed %5.0f s  ETA %5.0f s ",
+               scene_.name.c_str(), stage, 100.0 * fraction, step_count_, iterations, elapsed, eta);
 }
 
 // One attempt at a step; at the last cut-back a failed attempt is tried once more with the contact
@@ -42,7 +40,8 @@ void ContactProblem::report_progress(unsigned stage, double fraction, unsigned i
 StepReport ContactProblem::solve_step_or_last_resort(const LoadState& target, bool last_cutback) {
   const StepReport rep = solve_step(target, scene_.newton.hold_contact_set_after);
   if (rep.converged || !last_cutback || scene_.newton.last_resort_hold_after == 0) return rep;
-  std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(), rep.failure.c_str());
+  std::fprintf(stderr, "\n[%s] last resort: %s; again with the contact set held\n", scene_.name.c_str(),
+               rep.failure.c_str());
   solution_ = committed_solution_;
   const StepReport again = solve_step(target, scene_.newton.last_resort_hold_after);
   if (again.converged) ++last_resort_steps_;
@@ -65,20 +64,21 @@ bool ContactProblem::advance(LoadState from, LoadState to, unsigned steps, unsig
   }
   while (done < 1.0 - 1e-12) {
     const double step = std::min(h, 1.0 - done);
-    predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0;  // none at a stage's first step
+    predictor_scale_ = previous_step > 0 ? step / previous_step : 0.0; // none at a stage's first step
     const LoadState target = interpolate(from, to, done + step);
     const StepReport rep = solve_step_or_last_resort(target, level == scene_.newton.max_cutbacks);
     if (!rep.converged) {
       solution_ = committed_solution_;
       if (++level > scene_.newton.max_cutbacks) {
         last_failure_ = "stage " + std::to_string(stage) + " at " + std::to_string(100.0 * done) +
-                        " %: step failed after " + std::to_string(scene_.newton.max_cutbacks) + " cut-backs: " + rep.failure;
+                        " %: step failed after " + std::to_string(scene_.newton.max_cutbacks) +
+                        " cut-backs: " + rep.failure;
         return false;
       }
       std::fprintf(stderr, "\n[%s] cut-back %u: %s\n", scene_.name.c_str(), level, rep.failure.c_str());
       h *= 0.5;
       successes = 0;
-      previous_step = 0.0;  // a failed step: no predictor for its retry
+      previous_step = 0.0; // a failed step: no predictor for its retry
       continue;
     }
     commit_step();
@@ -157,7 +157,7 @@ void ContactProblem::freeze_for_release() {
     cell->get_dof_indices(dofs);
     for (unsigned i = 0; i < dofs.size(); ++i) {
       if (cell->material_id() == pad_material) {
-        if (!constraints_.is_constrained(dofs[i])) constraints_.add_line(dofs[i]);  // dofs shared by cells come once
+        if (!constraints_.is_constrained(dofs[i])) constraints_.add_line(dofs[i]); // dofs shared by cells come once
         continue;
       }
       const auto& X = support_points_[dofs[i]];
@@ -240,4 +240,4 @@ int ContactProblem::stop_with_failure(double wall_time) {
   return 3;
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -19,15 +19,17 @@ void LoadingParameters::declare_parameters(dealii::ParameterHandler& prm) {
   for (unsigned s = 1; s <= max_stages; ++s) {
     prm.enter_subsection("Stage " + std::to_string(s));
     prm.declare_entry("steps", "0", Integer(0, 100000), "equal load steps of this stage (0: stage unused)");
-    prm.declare_entry("tool displacement", "0, 0", List(Double(-max_length, max_length), 2, 2), "tool displacement at the end of the stage [m]");
+    prm.declare_entry("tool displacement", "0, 0", List(Double(-max_length, max_length), 2, 2),
+                      "tool displacement at the end of the stage [m]");
     prm.declare_entry("boundary displacement", "0, 0", List(Double(-max_length, max_length), 2, 2),
                       "displacement of the drive boundaries at the end of the stage [m]");
     prm.leave_subsection();
   }
   prm.declare_entry("release", "false", Bool(), "springback of the strip after the last stage");
   prm.declare_entry("release steps", "16", Integer(1, 1000), "steps over which the contact penalties fall to zero");
-  prm.declare_entry("release decades", "8", Double(1.0, 16.0),
-                    "decades over which the penalties fall geometrically before the last release step takes them to zero");
+  prm.declare_entry(
+      "release decades", "8", Double(1.0, 16.0),
+      "decades over which the penalties fall geometrically before the last release step takes them to zero");
   prm.leave_subsection();
 }
 
@@ -50,4 +52,4 @@ void LoadingParameters::parse_parameters(dealii::ParameterHandler& prm) {
   if (stages.empty()) throw SceneError("Loading/Stage 1/steps: 0, at least one stage needs steps > 0");
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -25,8 +25,8 @@ void read_mesh(const std::string& path, unsigned refinements, dealii::Triangulat
   }
   for (const auto& cell : tria.active_cell_iterators())
     if (cell->material_id() != strip_material && cell->material_id() != pad_material)
-      throw SceneError("mesh: file '" + path + "' has a cell of material id " +
-                       std::to_string(cell->material_id()) + "; valid ids are 1 (strip) and 2 (pad)");
+      throw SceneError("mesh: file '" + path + "' has a cell of material id " + std::to_string(cell->material_id()) +
+                       "; valid ids are 1 (strip) and 2 (pad)");
   check_no_shared_vertices(tria);
   check_cell_shapes(tria, path);
   tria.refine_global(refinements);
@@ -39,9 +39,10 @@ void check_cell_shapes(const dealii::Triangulation<2>& tria, const std::string& 
     if (cell->n_vertices() != 4) continue;
     const double size = cell->diameter();
     for (unsigned k = 0; k < 4; ++k) {
-      const auto here = cell->vertex(ring[k]), next = cell->vertex(ring[(k + 1) % 4]), prev = cell->vertex(ring[(k + 3) % 4]);
+      const auto here = cell->vertex(ring[k]), next = cell->vertex(ring[(k + 1) % 4]),
+                 prev = cell->vertex(ring[(k + 3) % 4]);
       const auto a = next - here, b = prev - here;
-      const double jacobian = a[0] * b[1] - a[1] * b[0];  // > 0 at a convex, counter-clockwise corner
+      const double jacobian = a[0] * b[1] - a[1] * b[0]; // > 0 at a convex, counter-clockwise corner
       if (!(jacobian > 1e-12 * size * size)) {
         std::ostringstream msg;
         msg << "mesh: file '" << path << "' has an inverted or degenerate cell (material id " << cell->material_id()
@@ -54,7 +55,7 @@ void check_cell_shapes(const dealii::Triangulation<2>& tria, const std::string& 
 }
 
 void check_no_shared_vertices(const dealii::Triangulation<2>& tria) {
-  std::map<unsigned, unsigned> owner;  // vertex index -> material id of the first cell using it
+  std::map<unsigned, unsigned> owner; // vertex index -> material id of the first cell using it
   for (const auto& cell : tria.active_cell_iterators())
     for (unsigned v = 0; v < cell->n_vertices(); ++v) {
       const auto [it, inserted] = owner.emplace(cell->vertex_index(v), cell->material_id());
@@ -67,4 +68,4 @@ void check_no_shared_vertices(const dealii::Triangulation<2>& tria) {
     }
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

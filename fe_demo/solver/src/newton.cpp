@@ -20,7 +20,7 @@ void ContactProblem::assemble(const dealii::Vector<double>& u, const LoadState& 
   assemble_bulk(u, with_matrix);
   const auto t1 = std::chrono::steady_clock::now();
   assemble_contact(u, load, with_matrix);
-  if (with_matrix && couple_missing_pairs()) {  // a new slave-master pairing: assemble again into the wider pattern
+  if (with_matrix && couple_missing_pairs()) { // a new slave-master pairing: assemble again into the wider pattern
     assemble(u, load, with_matrix);
     return;
   }
@@ -53,14 +53,14 @@ bool ContactProblem::within_tolerance(StepReport& rep) const {
   const double reference = std::max(internal_force_.l2_norm(), contact_force_.l2_norm());
   rep.reference = std::max(reference, 1e-9);
   if (verbose_) {
-    std::fprintf(stderr, "\n  Newton %u%s: |R| = %.3e (reference %.3e)", rep.iterations, contact_set_held_ ? " (set held)" : "",
-                 rep.residual, reference);
+    std::fprintf(stderr, "\n  Newton %u%s: |R| = %.3e (reference %.3e)", rep.iterations,
+                 contact_set_held_ ? " (set held)" : "", rep.residual, reference);
     if (rep.iterations >= 6) {
       unsigned worst = 0;
       for (unsigned i = 0; i < residual_.size(); ++i)
         if (std::abs(residual_(i)) > std::abs(residual_(worst))) worst = i;
-      std::fprintf(stderr, "  worst dof %u at (%.5g, %.5g): %.3e", worst, support_points_[worst][0], support_points_[worst][1],
-                   residual_(worst));
+      std::fprintf(stderr, "  worst dof %u at (%.5g, %.5g): %.3e", worst, support_points_[worst][0],
+                   support_points_[worst][1], residual_(worst));
     }
   }
   return rep.residual <= scene_.newton.residual_tolerance * rep.reference;
@@ -105,7 +105,7 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
   try {
     try {
       assemble(solution_, load, true);
-    } catch (const std::exception&) {  // the predictor overshot (an inverted element): start without it
+    } catch (const std::exception&) { // the predictor overshot (an inverted element): start without it
       solution_ = committed_solution_;
       apply_prescribed(solution_, load);
       assemble(solution_, load, true);
@@ -123,8 +123,8 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
           return rep;
         }
         assemble(solution_, load, true);
-        restart_residual_history(rep, residual_norm());  // the line search compares with the flipped set's
-      } else if (stalled_within_tolerance(rep, scene_.newton)) {  // run.json counts these steps
+        restart_residual_history(rep, residual_norm());          // the line search compares with the flipped set's
+      } else if (stalled_within_tolerance(rep, scene_.newton)) { // run.json counts these steps
         rep.converged = rep.stalled = true;
         return rep;
       } else if (without_progress(rep, scene_.newton)) {
@@ -146,7 +146,9 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       du = residual_;
       direct_solver_.solve(du);
       if (verbose_)
-        std::fprintf(stderr, "  (solve %.3f s, %u analyses)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(), direct_solver_.symbolic_analyses());
+        std::fprintf(stderr, "  (solve %.3f s, %u analyses)",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(),
+                     direct_solver_.symbolic_analyses());
       du *= -1.0;
       constraints_.distribute(du);
       damping = reversal_damping(du, previous_du, damping, scene_.newton.reversal_damping);
@@ -182,8 +184,8 @@ StepReport ContactProblem::solve_step(const LoadState& load, unsigned hold_after
       solution_ = trial;
       if (!have_matrix) assemble(solution_, load, true);
     }
-    rep.failure = "no convergence in " + std::to_string(scene_.newton.max_iterations) + " Newton iterations (residual " +
-                  std::to_string(rep.residual) + ")";
+    rep.failure = "no convergence in " + std::to_string(scene_.newton.max_iterations) +
+                  " Newton iterations (residual " + std::to_string(rep.residual) + ")";
   } catch (const std::exception& e) {
     rep.failure = e.what();
   }
@@ -205,4 +207,4 @@ void ContactProblem::commit_step() {
     }
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -17,4 +17,4 @@ void OutputParameters::parse_parameters(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

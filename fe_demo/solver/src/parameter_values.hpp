@@ -12,7 +12,8 @@ namespace fe_demo::solver {
 
 inline std::vector<unsigned> id_list(const std::string& text) {
   std::vector<unsigned> ids;
-  for (const auto& item : dealii::Utilities::split_string_list(text)) ids.push_back(static_cast<unsigned>(std::stoul(item)));
+  for (const auto& item : dealii::Utilities::split_string_list(text))
+    ids.push_back(static_cast<unsigned>(std::stoul(item)));
   return ids;
 }
 
@@ -28,4 +29,4 @@ inline std::string resolve(const std::filesystem::path& base, const std::string&
   return (p.is_absolute() ? p : base / p).lexically_normal().string();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

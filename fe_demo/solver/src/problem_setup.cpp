@@ -18,7 +18,8 @@ namespace {
 materials::J2Parameters strip_parameters(const Scene& s) {
   // An elastic strip (plasticity off) keeps the same code with a yield stress nothing reaches.
   const double yield = s.strip.plasticity ? s.strip.yield_stress : 1e20;
-  return {s.strip.youngs_modulus, s.strip.poisson_ratio,
+  return {s.strip.youngs_modulus,
+          s.strip.poisson_ratio,
           {yield, s.strip.plasticity ? s.strip.hardening_saturation : 0.0, s.strip.hardening_rate}};
 }
 
@@ -39,17 +40,16 @@ PairFriction load_friction(const FrictionParameters& f) {
   return pf;
 }
 
-bool contains(const std::vector<unsigned>& ids, unsigned id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+bool contains(const std::vector<unsigned>& ids, unsigned id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
 
-}  // namespace
+} // namespace
 
 ContactProblem::ContactProblem(const Scene& scene)
-    : scene_(scene),
-      fe_(dealii::FE_Q<2>(scene.discretisation.degree), 2),
-      dof_handler_(tria_),
+    : scene_(scene), fe_(dealii::FE_Q<2>(scene.discretisation.degree), 2), dof_handler_(tria_),
       cell_quadrature_(scene.discretisation.degree + 1),
-      face_quadrature_(scene.discretisation.contact_quadrature_points),
-      strip_(strip_parameters(scene)),
+      face_quadrature_(scene.discretisation.contact_quadrature_points), strip_(strip_parameters(scene)),
       pad_(materials::NeoHookeanParameters::from_poisson(scene.pad.shear_modulus, scene.pad.poisson_ratio)) {
   materials::validate(strip_);
   setup_system();
@@ -82,9 +82,11 @@ void ContactProblem::setup_system() {
         strip_top_y_ = std::max(strip_top_y_, cell->vertex(v)[1]);
       }
     }
-  if (scene_.loading.release && !has_strip) throw SceneError("Loading/release: true, but the mesh has no strip (material id 1)");
+  if (scene_.loading.release && !has_strip)
+    throw SceneError("Loading/release: true, but the mesh has no strip (material id 1)");
   const auto n = dof_handler_.n_dofs();
-  for (auto* v : {&solution_, &committed_solution_, &residual_, &internal_force_, &contact_force_, &last_increment_}) v->reinit(n);
+  for (auto* v : {&solution_, &committed_solution_, &residual_, &internal_force_, &contact_force_, &last_increment_})
+    v->reinit(n);
 }
 
 // Dirichlet dofs: "fix" ones stay at zero, "drive" ones follow the load programme. Newton works
@@ -95,7 +97,8 @@ void ContactProblem::setup_constraints() {
     for (unsigned id : ids) {
       std::map<dealii::types::global_dof_index, double> values;
       dealii::VectorTools::interpolate_boundary_values(dof_handler_, static_cast<dealii::types::boundary_id>(id),
-                                                       dealii::Functions::ZeroFunction<2>(2), values, fe_.component_mask(comp));
+                                                       dealii::Functions::ZeroFunction<2>(2), values,
+                                                       fe_.component_mask(comp));
       if (values.empty()) throw SceneError("Boundary: boundary id " + std::to_string(id) + " is not in the mesh");
       // kind 0: fixed, 1 + c: driven in component c; drive wins over fix.
       for (const auto& [dof, v] : values) fixed_dofs_[dof] = std::max(fixed_dofs_[dof], kind);
@@ -142,9 +145,11 @@ std::vector<ContactFace> ContactProblem::faces_on(const std::vector<unsigned>& i
 void ContactProblem::setup_contact_faces() {
   const auto& rc = scene_.rigid_contact;
   const auto& dc = scene_.deformable_contact;
-  const bool any_contact = !rc.frictional_boundaries.empty() || !rc.frictionless_boundaries.empty() || dc.slave_boundary >= 0;
+  const bool any_contact =
+      !rc.frictional_boundaries.empty() || !rc.frictionless_boundaries.empty() || dc.slave_boundary >= 0;
   if (any_contact && scene_.discretisation.degree != 2)
-    throw SceneError("Discretisation/degree: " + std::to_string(scene_.discretisation.degree) + "; contact needs quadratic faces (degree 2)");
+    throw SceneError("Discretisation/degree: " + std::to_string(scene_.discretisation.degree) +
+                     "; contact needs quadratic faces (degree 2)");
   std::vector<unsigned> rigid_ids = rc.frictional_boundaries;
   rigid_ids.insert(rigid_ids.end(), rc.frictionless_boundaries.begin(), rc.frictionless_boundaries.end());
   rigid_faces_ = faces_on(rigid_ids);
@@ -170,8 +175,8 @@ void ContactProblem::setup_contact_faces() {
     slave_faces_ = faces_on({static_cast<unsigned>(dc.slave_boundary)});
     master_faces_ = faces_on({static_cast<unsigned>(dc.master_boundary)});
     if (slave_faces_.empty() || master_faces_.empty())
-      throw SceneError("Deformable contact: slave boundary " + std::to_string(dc.slave_boundary) + " or master boundary " +
-                       std::to_string(dc.master_boundary) + " has no faces in the mesh");
+      throw SceneError("Deformable contact: slave boundary " + std::to_string(dc.slave_boundary) +
+                       " or master boundary " + std::to_string(dc.master_boundary) + " has no faces in the mesh");
     // The master coordinate S is the reference x: the master boundary must be straight along x.
     for (auto& f : master_faces_) {
       for (const auto& X : f.reference_nodes)
@@ -244,4 +249,4 @@ void ContactProblem::setup_friction() {
   deformable_friction_ = load_friction(scene_.deformable_contact.friction);
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -27,7 +27,7 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
     if (!out) throw OutputError("cannot create '" + tmp + "'");
     out.precision(12);
     try {
-      body(out);  // deal.II's VTU writer throws ExcIO when the stream fails
+      body(out); // deal.II's VTU writer throws ExcIO when the stream fails
       out.flush();
       written = static_cast<bool>(out);
     } catch (const std::exception&) {
@@ -51,7 +51,7 @@ void write_profile(const std::string& path, const std::vector<Eigen::Vector2d>& 
   });
 }
 
-}  // namespace
+} // namespace
 
 void ContactProblem::write_vtu(const std::string& label) {
   dealii::DataOut<2> out;
@@ -64,7 +64,8 @@ void ContactProblem::write_vtu(const std::string& label) {
   for (const auto& cell : tria_.active_cell_iterators()) {
     const unsigned c = cell->active_cell_index();
     material(c) = static_cast<float>(cell->material_id());
-    for (const auto& st : j2_committed_[c]) plastic(c) += static_cast<float>(st.accumulated_plastic_strain / j2_committed_[c].size());
+    for (const auto& st : j2_committed_[c])
+      plastic(c) += static_cast<float>(st.accumulated_plastic_strain / j2_committed_[c].size());
   }
   out.add_data_vector(material, "material_id");
   out.add_data_vector(plastic, "plastic_strain");
@@ -82,10 +83,11 @@ void ContactProblem::write_history() const {
            "drive_force_x,drive_force_y,newton_iterations,max_penetration_ratio,p_max,active_points,sliding_points\n";
     for (const auto& s : history_)
       out << s.step << ',' << s.stage << ',' << s.time << ',' << s.load.tool_displacement.x() << ','
-          << s.load.tool_displacement.y() << ',' << s.load.boundary_displacement.x() << ',' << s.load.boundary_displacement.y()
-          << ',' << (s.load.releasing ? s.load.release_fraction : 1.0) << ',' << s.tool_force.x() << ',' << s.tool_force.y()
-          << ',' << s.drive_force.x() << ',' << s.drive_force.y() << ',' << s.iterations << ',' << s.max_penetration_ratio
-          << ',' << s.p_max << ',' << s.active_points << ',' << s.sliding_points << '\n';
+          << s.load.tool_displacement.y() << ',' << s.load.boundary_displacement.x() << ','
+          << s.load.boundary_displacement.y() << ',' << (s.load.releasing ? s.load.release_fraction : 1.0) << ','
+          << s.tool_force.x() << ',' << s.tool_force.y() << ',' << s.drive_force.x() << ',' << s.drive_force.y() << ','
+          << s.iterations << ',' << s.max_penetration_ratio << ',' << s.p_max << ',' << s.active_points << ','
+          << s.sliding_points << '\n';
   });
 }
 
@@ -94,10 +96,10 @@ void ContactProblem::write_contact_points(const std::string& label) const {
     out << "pair,X,Y,x,y,gap,pressure,traction,mu,active,sliding,elastic_slip,law_status,element_size\n";
     auto rows = [&](const std::vector<ContactPoint>& points, const char* pair) {
       for (const auto& p : points)
-        out << pair << ',' << p.reference_position.x() << ',' << p.reference_position.y() << ',' << p.position.x() << ','
-            << p.position.y() << ',' << p.gap << ',' << p.pressure << ',' << p.traction << ',' << p.mu << ',' << p.active
-            << ',' << p.committed.slip.sliding << ',' << p.committed.slip.elastic_slip[0] << ',' << p.law_status << ','
-            << p.element_size << '\n';
+        out << pair << ',' << p.reference_position.x() << ',' << p.reference_position.y() << ',' << p.position.x()
+            << ',' << p.position.y() << ',' << p.gap << ',' << p.pressure << ',' << p.traction << ',' << p.mu << ','
+            << p.active << ',' << p.committed.slip.sliding << ',' << p.committed.slip.elastic_slip[0] << ','
+            << p.law_status << ',' << p.element_size << '\n';
     };
     rows(rigid_points_, "rigid");
     rows(slave_points_, "deformable");
@@ -108,7 +110,7 @@ void ContactProblem::write_contact_points(const std::string& label) const {
 std::vector<Eigen::Vector2d> ContactProblem::strip_midline() const {
   const double y_mid = 0.5 * (strip_bottom_y_ + strip_top_y_);
   const double tol = 1e-6 * std::max(1e-12, strip_top_y_ - strip_bottom_y_);
-  std::map<double, Eigen::Vector2d> by_x;  // reference x -> current position
+  std::map<double, Eigen::Vector2d> by_x; // reference x -> current position
   std::vector<dealii::types::global_dof_index> dofs(fe_.n_dofs_per_cell());
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
     if (cell->material_id() != strip_material) continue;
@@ -134,7 +136,8 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   // Points outside the box of the law under comparison: the strip-pad pair's when there is one.
   unsigned out_of_range = 0;
   const std::size_t first = slave_points_.empty() ? 0 : rigid_points_.size();
-  for (std::size_t i = first; i < point_was_out_of_range_.size(); ++i) out_of_range += point_was_out_of_range_[i] ? 1 : 0;
+  for (std::size_t i = first; i < point_was_out_of_range_.size(); ++i)
+    out_of_range += point_was_out_of_range_[i] ? 1 : 0;
   // Penetration while the tools load the strip: during the release the softened contacts are
   // meant to let the strip sink into the frozen tools.
   double max_pen = 0.0;
@@ -172,4 +175,4 @@ void ContactProblem::write_run_summary(bool completed, double wall_time, const s
   write_atomically(scene_.output_directory + "/run.json", [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

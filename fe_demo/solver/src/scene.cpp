@@ -77,7 +77,7 @@ void check_consistency(const Scene& s) {
     throw SceneError("Rigid contact: boundaries are given but Tool/shape is none");
 }
 
-}  // namespace
+} // namespace
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
   ParameterHandler prm;
@@ -116,4 +116,4 @@ std::string default_parameters() {
   return out.str();
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -18,14 +18,15 @@ ToolShape tool_shape(const std::string& name) {
   return ToolShape::none;
 }
 
-}  // namespace
+} // namespace
 
 void ToolParameters::declare_parameters(dealii::ParameterHandler& prm) {
   using namespace dealii::Patterns;
   prm.enter_subsection("Tool");
   prm.declare_entry("shape", "none", Selection("none|punch|cylinder|plane"), "rigid analytic tool");
   prm.declare_entry("radius", "0", Double(0.0, max_length), "punch nose or cylinder radius [m]");
-  prm.declare_entry("position", "0, 0", List(Double(-max_length, max_length), 2, 2), "punch tip, cylinder centre or (0, y) of the plane [m]");
+  prm.declare_entry("position", "0, 0", List(Double(-max_length, max_length), 2, 2),
+                    "punch tip, cylinder centre or (0, y) of the plane [m]");
   prm.leave_subsection();
 }
 
@@ -39,4 +40,4 @@ void ToolParameters::parse_parameters(dealii::ParameterHandler& prm) {
     throw SceneError("Tool/radius: " + std::to_string(radius) + " must be > 0 for a punch or cylinder");
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

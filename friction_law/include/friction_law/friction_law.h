@@ -45,7 +45,7 @@ enum {
   FRICTION_LAW_INVALID_ARGUMENT = -4, /* NULL pointer, NFDIR not 1 or 2, unknown policy, bad settings */
   FRICTION_LAW_LAW_FILE_ERROR = -5,   /* the law file or string is unreadable or breaks the schema */
   FRICTION_LAW_OUT_OF_MEMORY = -6,
-  FRICTION_LAW_INTERNAL_ERROR = -7    /* an unexpected exception inside the library (a bug) */
+  FRICTION_LAW_INTERNAL_ERROR = -7 /* an unexpected exception inside the library (a bug) */
 };
 
 /* Out-of-range policies (the numbering of the Abaqus PROPS(3)). */
@@ -73,7 +73,7 @@ typedef struct friction_law_description {
   friction_law_interval p_n;     /* validity box, closed intervals */
   friction_law_interval R_a;
   friction_law_interval E;
-  double p_n_regularisation;     /* pressure floor of the extrapolate policy [Pa] */
+  double p_n_regularisation; /* pressure floor of the extrapolate policy [Pa] */
   /* Units of the quantities, static strings owned by the library: "Pa", "m", "Pa", "Pa", "m". */
   const char* p_n_unit;
   const char* R_a_unit;
@@ -127,17 +127,17 @@ typedef struct friction_law_stick_slip_input {
 } friction_law_stick_slip_input;
 
 typedef struct friction_law_stick_slip_result {
-  double traction[2];          /* tau [Pa], tau = k_t gamma_e on stick */
-  double dtau_dgamma[4];       /* d tau_i/d Delta gamma_j at [i*2 + j] [Pa/m] */
-  double dtau_dp[2];           /* d tau_i/d p [-] */
-  double plastic_slip[2];      /* slip not stored in the spring [m] */
-  double dissipation_increment; /* tau . plastic slip [J/m^2] >= 0 */
-  double mu_s;                 /* the law's mu_s at the pressure [-] (0 when open) */
-  double traction_limit;       /* |tau| bound of this increment: tau_s, times dynamic_ratio while
+  double traction[2];            /* tau [Pa], tau = k_t gamma_e on stick */
+  double dtau_dgamma[4];         /* d tau_i/d Delta gamma_j at [i*2 + j] [Pa/m] */
+  double dtau_dp[2];             /* d tau_i/d p [-] */
+  double plastic_slip[2];        /* slip not stored in the spring [m] */
+  double dissipation_increment;  /* tau . plastic slip [J/m^2] >= 0 */
+  double mu_s;                   /* the law's mu_s at the pressure [-] (0 when open) */
+  double traction_limit;         /* |tau| bound of this increment: tau_s, times dynamic_ratio while
                                   sliding [Pa] (0 when open) */
   friction_law_slip_state state; /* end-of-increment state */
-  int branch;                  /* FRICTION_LAW_BRANCH_* */
-  int law_status;              /* status of the law evaluation at p (FRICTION_LAW_OK when open) */
+  int branch;                    /* FRICTION_LAW_BRANCH_* */
+  int law_status;                /* status of the law evaluation at p (FRICTION_LAW_OK when open) */
 } friction_law_stick_slip_result;
 
 /* The ABI version of the loaded library (FRICTION_LAW_ABI_VERSION of its build). */
@@ -150,8 +150,7 @@ FRICTION_LAW_API const char* friction_law_status_name(int status);
  * failure). `origin` names the string in messages (NULL: "law string"). Returns FRICTION_LAW_OK,
  * FRICTION_LAW_LAW_FILE_ERROR (the message names the file and the field), _INVALID_ARGUMENT,
  * _OUT_OF_MEMORY or _INTERNAL_ERROR. */
-FRICTION_LAW_API int friction_law_load_file(const char* path, friction_law_law** law, char* error,
-                                            size_t error_size);
+FRICTION_LAW_API int friction_law_load_file(const char* path, friction_law_law** law, char* error, size_t error_size);
 FRICTION_LAW_API int friction_law_load_string(const char* json, size_t length, const char* origin,
                                               friction_law_law** law, char* error, size_t error_size);
 /* NULL is allowed. */
@@ -164,9 +163,8 @@ FRICTION_LAW_API int friction_law_name(const friction_law_law* law, char* name, 
 
 /* One point. *out is always written (zeros and the status on failure). Returns out->status, or
  * FRICTION_LAW_INVALID_ARGUMENT (law or out NULL, unknown policy: *out untouched). */
-FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p_n, double R_a, double E,
-                                           int policy, friction_law_evaluation* out,
-                                           friction_law_counters* counters);
+FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p_n, double R_a, double E, int policy,
+                                           friction_law_evaluation* out, friction_law_counters* counters);
 
 /* n points: out[i] = evaluate(p_n[i], R_a[i or 0], E[i or 0]); n_R_a and n_E are 1 (one value for
  * all points) or n. With n_R_a = n_E = 1 (one contact pair) the points go through SIMD blocks:
@@ -175,8 +173,8 @@ FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p
  * values, else the first negative point status; FRICTION_LAW_INVALID_ARGUMENT (nothing written)
  * for NULL arrays, a size that is neither 1 nor n, or an unknown policy. */
 FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, size_t n, const double* p_n,
-                                                 const double* R_a, size_t n_R_a, const double* E,
-                                                 size_t n_E, int policy, friction_law_evaluation* out,
+                                                 const double* R_a, size_t n_R_a, const double* E, size_t n_E,
+                                                 int policy, friction_law_evaluation* out,
                                                  friction_law_counters* counters);
 
 /* Defaults: the given R_a and E, policy DEFAULT, dynamic_ratio 1, delta_min 1e-9 m. */
@@ -192,8 +190,7 @@ FRICTION_LAW_API void friction_law_contact_init(friction_law_contact* contact, d
 FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int slip_directions,
                                              const friction_law_contact* contact,
                                              const friction_law_stick_slip_input* in,
-                                             const friction_law_slip_state* start,
-                                             friction_law_stick_slip_result* out,
+                                             const friction_law_slip_state* start, friction_law_stick_slip_result* out,
                                              friction_law_counters* counters);
 
 /* n points, each the scalar call with the law evaluated in SIMD blocks (one R_a and E): branches
@@ -204,12 +201,10 @@ FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int sl
  * return value; a failed point keeps its old out[i]. Returns FRICTION_LAW_OK if every point
  * succeeded, else the first negative status; FRICTION_LAW_INVALID_ARGUMENT (nothing written) for
  * NULL arrays with n > 0, a NULL law or contact, or bad NFDIR. */
-FRICTION_LAW_API int friction_law_stick_slip_array(const friction_law_law* law, int slip_directions,
-                                                   const friction_law_contact* contact, size_t n,
-                                                   const friction_law_stick_slip_input* in,
-                                                   const friction_law_slip_state* start,
-                                                   friction_law_stick_slip_result* out, int* status,
-                                                   friction_law_counters* counters);
+FRICTION_LAW_API int
+friction_law_stick_slip_array(const friction_law_law* law, int slip_directions, const friction_law_contact* contact,
+                              size_t n, const friction_law_stick_slip_input* in, const friction_law_slip_state* start,
+                              friction_law_stick_slip_result* out, int* status, friction_law_counters* counters);
 
 #ifdef __cplusplus
 }

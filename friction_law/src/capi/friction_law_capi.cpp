@@ -30,31 +30,31 @@ void write_message(char* buffer, std::size_t size, std::string_view message) noe
 
 int to_code(Status s) noexcept {
   switch (s) {
-    case Status::ok: return FRICTION_LAW_OK;
-    case Status::clamped: return FRICTION_LAW_CLAMPED;
-    case Status::extrapolated: return FRICTION_LAW_EXTRAPOLATED;
-    case Status::out_of_range: return FRICTION_LAW_OUT_OF_RANGE;
-    case Status::invalid_input: return FRICTION_LAW_INVALID_INPUT;
-    case Status::numerical_error: return FRICTION_LAW_NUMERICAL_ERROR;
+  case Status::ok: return FRICTION_LAW_OK;
+  case Status::clamped: return FRICTION_LAW_CLAMPED;
+  case Status::extrapolated: return FRICTION_LAW_EXTRAPOLATED;
+  case Status::out_of_range: return FRICTION_LAW_OUT_OF_RANGE;
+  case Status::invalid_input: return FRICTION_LAW_INVALID_INPUT;
+  case Status::numerical_error: return FRICTION_LAW_NUMERICAL_ERROR;
   }
   return FRICTION_LAW_INTERNAL_ERROR;
 }
 
 int to_code(UpdateStatus s) noexcept {
   switch (s) {
-    case UpdateStatus::ok: return FRICTION_LAW_OK;
-    case UpdateStatus::invalid_input: return FRICTION_LAW_INVALID_INPUT;
-    case UpdateStatus::numerical_error: return FRICTION_LAW_NUMERICAL_ERROR;
-    case UpdateStatus::size_mismatch: return FRICTION_LAW_INVALID_ARGUMENT;
+  case UpdateStatus::ok: return FRICTION_LAW_OK;
+  case UpdateStatus::invalid_input: return FRICTION_LAW_INVALID_INPUT;
+  case UpdateStatus::numerical_error: return FRICTION_LAW_NUMERICAL_ERROR;
+  case UpdateStatus::size_mismatch: return FRICTION_LAW_INVALID_ARGUMENT;
   }
   return FRICTION_LAW_INTERNAL_ERROR;
 }
 
 int policy_code(OutOfRangePolicy p) noexcept {
   switch (p) {
-    case OutOfRangePolicy::clamp: return FRICTION_LAW_POLICY_CLAMP;
-    case OutOfRangePolicy::extrapolate: return FRICTION_LAW_POLICY_EXTRAPOLATE;
-    case OutOfRangePolicy::error: return FRICTION_LAW_POLICY_ERROR;
+  case OutOfRangePolicy::clamp: return FRICTION_LAW_POLICY_CLAMP;
+  case OutOfRangePolicy::extrapolate: return FRICTION_LAW_POLICY_EXTRAPOLATE;
+  case OutOfRangePolicy::error: return FRICTION_LAW_POLICY_ERROR;
   }
   return FRICTION_LAW_POLICY_DEFAULT;
 }
@@ -62,11 +62,11 @@ int policy_code(OutOfRangePolicy p) noexcept {
 // The policy of a call: false for an unknown code.
 bool resolve_policy(const Law& law, int code, OutOfRangePolicy& policy) noexcept {
   switch (code) {
-    case FRICTION_LAW_POLICY_DEFAULT: policy = law.default_policy(); return true;
-    case FRICTION_LAW_POLICY_CLAMP: policy = OutOfRangePolicy::clamp; return true;
-    case FRICTION_LAW_POLICY_EXTRAPOLATE: policy = OutOfRangePolicy::extrapolate; return true;
-    case FRICTION_LAW_POLICY_ERROR: policy = OutOfRangePolicy::error; return true;
-    default: return false;
+  case FRICTION_LAW_POLICY_DEFAULT: policy = law.default_policy(); return true;
+  case FRICTION_LAW_POLICY_CLAMP: policy = OutOfRangePolicy::clamp; return true;
+  case FRICTION_LAW_POLICY_EXTRAPOLATE: policy = OutOfRangePolicy::extrapolate; return true;
+  case FRICTION_LAW_POLICY_ERROR: policy = OutOfRangePolicy::error; return true;
+  default: return false;
   }
 }
 
@@ -95,8 +95,7 @@ bool valid_contact(const friction_law_contact& c) noexcept {
 }
 
 // Loads through `make` (from_file or from_string), with every exception turned into a code.
-template <class Make>
-int load(friction_law_law** law, char* error, std::size_t error_size, const Make& make) noexcept {
+template <class Make> int load(friction_law_law** law, char* error, std::size_t error_size, const Make& make) noexcept {
   if (law == nullptr) {
     write_message(error, error_size, "friction_law_load: the output handle pointer is NULL");
     return FRICTION_LAW_INVALID_ARGUMENT;
@@ -154,7 +153,8 @@ LawAtPoint law_at(const BatchBlock& b, std::size_t i) noexcept {
 
 // The stick/slip update of one point given the law there, shared by the scalar and the array call.
 int update_point(int nfdir, const friction_law_contact& contact, const friction_law_stick_slip_input& in,
-                 const friction_law_slip_state& start, const LawAtPoint& law, friction_law_stick_slip_result& out) noexcept {
+                 const friction_law_slip_state& start, const LawAtPoint& law,
+                 friction_law_stick_slip_result& out) noexcept {
   if (law.status < 0) return law.status;
   StickSlipInput input;
   input.pressure = in.pressure;
@@ -183,7 +183,7 @@ int update_point(int nfdir, const friction_law_contact& contact, const friction_
   out.state.accumulated_slip = r.state.accumulated_slip;
   out.state.dissipation = r.state.dissipation;
   out.state.sliding = r.state.sliding ? 1 : 0;
-  out.branch = r.branch == Branch::stick ? FRICTION_LAW_BRANCH_STICK
+  out.branch = r.branch == Branch::stick  ? FRICTION_LAW_BRANCH_STICK
                : r.branch == Branch::slip ? FRICTION_LAW_BRANCH_SLIP
                                           : FRICTION_LAW_BRANCH_OPEN;
   out.law_status = law.status;
@@ -198,22 +198,21 @@ FRICTION_LAW_API int friction_law_abi_version(void) { return FRICTION_LAW_ABI_VE
 
 FRICTION_LAW_API const char* friction_law_status_name(int status) {
   switch (status) {
-    case FRICTION_LAW_OK: return "ok";
-    case FRICTION_LAW_CLAMPED: return "clamped";
-    case FRICTION_LAW_EXTRAPOLATED: return "extrapolated";
-    case FRICTION_LAW_OUT_OF_RANGE: return "out of range";
-    case FRICTION_LAW_INVALID_INPUT: return "invalid input";
-    case FRICTION_LAW_NUMERICAL_ERROR: return "numerical error";
-    case FRICTION_LAW_INVALID_ARGUMENT: return "invalid argument";
-    case FRICTION_LAW_LAW_FILE_ERROR: return "law file error";
-    case FRICTION_LAW_OUT_OF_MEMORY: return "out of memory";
-    case FRICTION_LAW_INTERNAL_ERROR: return "internal error";
-    default: return "unknown status";
+  case FRICTION_LAW_OK: return "ok";
+  case FRICTION_LAW_CLAMPED: return "clamped";
+  case FRICTION_LAW_EXTRAPOLATED: return "extrapolated";
+  case FRICTION_LAW_OUT_OF_RANGE: return "out of range";
+  case FRICTION_LAW_INVALID_INPUT: return "invalid input";
+  case FRICTION_LAW_NUMERICAL_ERROR: return "numerical error";
+  case FRICTION_LAW_INVALID_ARGUMENT: return "invalid argument";
+  case FRICTION_LAW_LAW_FILE_ERROR: return "law file error";
+  case FRICTION_LAW_OUT_OF_MEMORY: return "out of memory";
+  case FRICTION_LAW_INTERNAL_ERROR: return "internal error";
+  default: return "unknown status";
   }
 }
 
-FRICTION_LAW_API int friction_law_load_file(const char* path, friction_law_law** law, char* error,
-                                            size_t error_size) {
+FRICTION_LAW_API int friction_law_load_file(const char* path, friction_law_law** law, char* error, size_t error_size) {
   if (path == nullptr) {
     if (law != nullptr) *law = nullptr;
     write_message(error, error_size, "friction_law_load_file: the path is NULL");
@@ -264,9 +263,8 @@ FRICTION_LAW_API int friction_law_name(const friction_law_law* law, char* name, 
   return n.size() > 0x7fffffffu ? 0x7fffffff : static_cast<int>(n.size());
 }
 
-FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p_n, double R_a, double E,
-                                           int policy, friction_law_evaluation* out,
-                                           friction_law_counters* counters) {
+FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p_n, double R_a, double E, int policy,
+                                           friction_law_evaluation* out, friction_law_counters* counters) {
   OutOfRangePolicy p;
   if (law == nullptr || out == nullptr || !resolve_policy(law->law, policy, p)) return FRICTION_LAW_INVALID_ARGUMENT;
   EvaluationCounters c;
@@ -276,8 +274,8 @@ FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p
 }
 
 FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, size_t n, const double* p_n,
-                                                 const double* R_a, size_t n_R_a, const double* E,
-                                                 size_t n_E, int policy, friction_law_evaluation* out,
+                                                 const double* R_a, size_t n_R_a, const double* E, size_t n_E,
+                                                 int policy, friction_law_evaluation* out,
                                                  friction_law_counters* counters) {
   OutOfRangePolicy p;
   if (law == nullptr || !resolve_policy(law->law, policy, p)) return FRICTION_LAW_INVALID_ARGUMENT;
@@ -324,8 +322,7 @@ FRICTION_LAW_API void friction_law_contact_init(friction_law_contact* contact, d
 FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int slip_directions,
                                              const friction_law_contact* contact,
                                              const friction_law_stick_slip_input* in,
-                                             const friction_law_slip_state* start,
-                                             friction_law_stick_slip_result* out,
+                                             const friction_law_slip_state* start, friction_law_stick_slip_result* out,
                                              friction_law_counters* counters) {
   OutOfRangePolicy p;
   if (law == nullptr || contact == nullptr || in == nullptr || start == nullptr || out == nullptr ||
@@ -340,12 +337,10 @@ FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int sl
   return status;
 }
 
-FRICTION_LAW_API int friction_law_stick_slip_array(const friction_law_law* law, int slip_directions,
-                                                   const friction_law_contact* contact, size_t n,
-                                                   const friction_law_stick_slip_input* in,
-                                                   const friction_law_slip_state* start,
-                                                   friction_law_stick_slip_result* out, int* status,
-                                                   friction_law_counters* counters) {
+FRICTION_LAW_API int
+friction_law_stick_slip_array(const friction_law_law* law, int slip_directions, const friction_law_contact* contact,
+                              size_t n, const friction_law_stick_slip_input* in, const friction_law_slip_state* start,
+                              friction_law_stick_slip_result* out, int* status, friction_law_counters* counters) {
   OutOfRangePolicy p;
   if (law == nullptr || contact == nullptr || (slip_directions != 1 && slip_directions != 2) ||
       !valid_contact(*contact) || !resolve_policy(law->law, contact->policy, p))

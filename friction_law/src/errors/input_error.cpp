@@ -22,8 +22,8 @@ std::string format_number(double value) {
 }
 
 InputError::InputError(std::string_view parameter, double value, std::string_view valid_range)
-    : std::invalid_argument(format_message(parameter, value, valid_range)), parameter_(parameter),
-      value_(value), valid_range_(valid_range) {}
+    : std::invalid_argument(format_message(parameter, value, valid_range)), parameter_(parameter), value_(value),
+      valid_range_(valid_range) {}
 
 void require_positive(std::string_view parameter, double value) {
   if (!(std::isfinite(value) && value > 0.0)) throw InputError(parameter, value, "finite and > 0");

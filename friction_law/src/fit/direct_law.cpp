@@ -19,7 +19,7 @@ runtime::Evaluation DirectLaw::evaluate(double p_n, double R_a, double E) const 
     return e;
   }
   try {
-    constexpr double h = 0.01;  // ln p_n step: smooth enough for the model, small against its curvature
+    constexpr double h = 0.01; // ln p_n step: smooth enough for the model, small against its curvature
     const DirectValues at = direct_values(config_, {p_n, R_a, E});
     const DirectValues up = direct_values(config_, {p_n * std::exp(h), R_a, E});
     const DirectValues down = direct_values(config_, {p_n * std::exp(-h), R_a, E});
@@ -28,14 +28,14 @@ runtime::Evaluation DirectLaw::evaluate(double p_n, double R_a, double E) const 
     e.mu_s = e.tau_s / p_n;
     e.delta_l = at.limiting_displacement;
     e.dtau_dp = (up.shear_strength - down.shear_strength) / dp;
-    e.dmu_dp = (e.dtau_dp - e.mu_s) / p_n;  // d(τ/p)/dp
+    e.dmu_dp = (e.dtau_dp - e.mu_s) / p_n; // d(τ/p)/dp
     e.ddelta_dp = (up.limiting_displacement - down.limiting_displacement) / dp;
     e.in_range = inside(config_.pressure, p_n) && inside(config_.roughness, R_a) && inside(config_.modulus, E);
     const bool finite = std::isfinite(e.tau_s) && std::isfinite(e.dtau_dp) && std::isfinite(e.delta_l) &&
                         std::isfinite(e.ddelta_dp) && std::isfinite(e.dmu_dp);
     // Outside the configuration's axes the model still applies; it is reported as extrapolated.
-    e.status = !finite ? runtime::Status::numerical_error
-                       : (e.in_range ? runtime::Status::ok : runtime::Status::extrapolated);
+    e.status =
+        !finite ? runtime::Status::numerical_error : (e.in_range ? runtime::Status::ok : runtime::Status::extrapolated);
     if (!finite) e = runtime::Evaluation{0, 0, 0, 0, 0, 0, false, runtime::Status::numerical_error};
   } catch (...) {
     e = runtime::Evaluation{0, 0, 0, 0, 0, 0, false, runtime::Status::numerical_error};

@@ -76,7 +76,7 @@ GridValues grid_values(const SweepConfig& c, std::size_t n, int threads) {
   g.grid = {axis_nodes(c.pressure, n), axis_nodes(c.roughness, n), axis_nodes(c.modulus, n)};
   for (double e : g.grid.E)
     for (double r : g.grid.R_a)
-      for (double p : g.grid.p_n) g.points.push_back({p, r, e});  // p_n fastest, as TableGrid::index
+      for (double p : g.grid.p_n) g.points.push_back({p, r, e}); // p_n fastest, as TableGrid::index
   g.values = direct_values(c, g.points, threads);
   return g;
 }
@@ -86,7 +86,8 @@ GridValues grid_values(const SweepConfig& c, std::size_t n, int threads) {
 runtime::Law table_from_model(const SweepConfig& c, std::size_t n, int threads, std::size_t* floored) {
   GridValues g = grid_values(c, n, threads);
   double tau_max = 0.0, delta_max = 0.0;
-  for (const auto& v : g.values) tau_max = std::max(tau_max, v.shear_strength), delta_max = std::max(delta_max, v.limiting_displacement);
+  for (const auto& v : g.values)
+    tau_max = std::max(tau_max, v.shear_strength), delta_max = std::max(delta_max, v.limiting_displacement);
   if (!(tau_max > 0.0)) throw NumericalError("accuracy study: the model gives no static friction anywhere in the box");
   std::vector<double> tau, delta;
   std::size_t count = 0;
@@ -151,8 +152,8 @@ LawAccuracy measure_accuracy(const runtime::Law& law, const std::vector<LawPoint
       batch_delta_errors.push_back(relative(b.delta_l, direct[i].limiting_displacement));
     }
   }
-  return {statistics(std::move(tau_errors)), statistics(std::move(delta_errors)), statistics(std::move(batch_tau_errors)),
-          statistics(std::move(batch_delta_errors)), difference};
+  return {statistics(std::move(tau_errors)), statistics(std::move(delta_errors)),
+          statistics(std::move(batch_tau_errors)), statistics(std::move(batch_delta_errors)), difference};
 }
 
 } // namespace friction_law::fit

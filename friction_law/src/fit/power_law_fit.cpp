@@ -43,8 +43,10 @@ PowerLawFitResult fit_power_law(const std::vector<SweepRow>& rows, FittedQuantit
   result.fitted = free_variables;
   std::vector<const SweepRow*> usable;
   for (const auto& r : rows) {
-    if (value_of(r, quantity) > 0.0 && std::isfinite(value_of(r, quantity))) usable.push_back(&r);
-    else ++result.excluded;
+    if (value_of(r, quantity) > 0.0 && std::isfinite(value_of(r, quantity)))
+      usable.push_back(&r);
+    else
+      ++result.excluded;
   }
   int columns = 1;
   for (bool f : free_variables) columns += f ? 1 : 0;
@@ -66,7 +68,8 @@ PowerLawFitResult fit_power_law(const std::vector<SweepRow>& rows, FittedQuantit
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   if (qr.rank() < columns)
     throw InputError("sweep variables", static_cast<double>(qr.rank()),
-                     "varied enough to fit " + std::to_string(columns) + " parameters (each free variable needs >= 2 values)");
+                     "varied enough to fit " + std::to_string(columns) +
+                         " parameters (each free variable needs >= 2 values)");
   const Eigen::VectorXd coeffs = qr.solve(b);
   result.coefficient = std::exp(coeffs(0));
   int col = 1;

@@ -42,7 +42,10 @@ SweepRow statistical_task(const SweepConfig& c, const SweepTask& t) {
   summit.layer = c.layer;
   summit.loading = c.loading;
   const StatisticalFrictionInputs in{gaussian_surface(summits.radius, summits.density, summits.sigma, c.nominal_area),
-                                     material, c.time, t.pressure * c.nominal_area, c.poisson_ratio,
+                                     material,
+                                     c.time,
+                                     t.pressure * c.nominal_area,
+                                     c.poisson_ratio,
                                      LocalFriction::direct(summit)};
   const StatisticalFriction r = solve_statistical_friction(in, 0);
   SweepRow row{};
@@ -93,7 +96,8 @@ struct NamedModel {
   const char* name;
   TaskModel run;
 };
-constexpr NamedModel models[] = {{"statistical", statistical_task}, {"deterministic", deterministic_task}, {"bem", bem_task}};
+constexpr NamedModel models[] = {
+    {"statistical", statistical_task}, {"deterministic", deterministic_task}, {"bem", bem_task}};
 
 TaskModel model_named(const std::string& name) {
   for (const auto& m : models)
@@ -103,9 +107,12 @@ TaskModel model_named(const std::string& name) {
 
 std::string format_duration(double seconds) {
   char buf[64];
-  if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-  else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  if (seconds < 120)
+    std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
   return buf;
 }
 
@@ -160,10 +167,10 @@ void require_same_inputs(const SweepRow& row, const SweepTask& t, const std::str
                          " (the file was made by another sweep configuration; delete it or give a new --results)");
 }
 
-}  // namespace
+} // namespace
 
 SweepSummary run_sweep(const SweepConfig& c, const SweepOptions& o) {
-  model_named(c.model);  // unknown names fail before any work
+  model_named(c.model); // unknown names fail before any work
   require_in_range("rank", o.rank, 0, o.ranks - 1);
   const std::string path = rank_results_path(o.results_path, o.rank, o.ranks);
   repair_sweep_results(path);

@@ -15,7 +15,7 @@ namespace friction_law::fit {
 using nlohmann::json;
 
 std::vector<double> LogAxis::values() const {
-  return runtime::log_spaced(min, max, static_cast<std::size_t>(count));  // decades hit exactly
+  return runtime::log_spaced(min, max, static_cast<std::size_t>(count)); // decades hit exactly
 }
 
 model::ViscoelasticMaterial MaterialMap::at_modulus(double youngs_modulus) const {
@@ -25,8 +25,8 @@ model::ViscoelasticMaterial MaterialMap::at_modulus(double youngs_modulus) const
 
 std::string MaterialMap::describe() const {
   std::ostringstream out;
-  out << "E = 1.5 g1; g1, g2 and eta1 scaled together from g1 = " << g1 << " Pa, g2 = " << g2
-      << " Pa, eta1 = " << eta1 << " Pa s (g2/g1 and the retardation time eta1/g2 fixed)";
+  out << "E = 1.5 g1; g1, g2 and eta1 scaled together from g1 = " << g1 << " Pa, g2 = " << g2 << " Pa, eta1 = " << eta1
+      << " Pa s (g2/g1 and the retardation time eta1/g2 fixed)";
   return out.str();
 }
 
@@ -62,7 +62,7 @@ void read_axis(const json& j, const std::string& key, LogAxis& axis) {
   axis.max = number_at(a, "max", path, axis.max);
   axis.count = integer_at(a, "count", path, axis.count, 1, 1000);
   require_positive(path + "min", axis.min);
-  require_positive(path + "max", axis.max);  // finite: JSON reads 1e400 as inf
+  require_positive(path + "max", axis.max); // finite: JSON reads 1e400 as inf
   if (axis.count == 1 ? axis.max != axis.min : !(axis.max > axis.min))
     throw InputError(path + "max", axis.max, axis.count == 1 ? "equal to min for one point" : "> min");
 }
@@ -82,7 +82,7 @@ void read_model_inputs(const json& j, SweepConfig& c) {
     const json& m = j["material"];
     c.material = {number_at(m, "g1", "material.", c.material.g1), number_at(m, "g2", "material.", c.material.g2),
                   number_at(m, "eta1", "material.", c.material.eta1)};
-    c.material.at_modulus(1.5 * c.material.g1);  // validates
+    c.material.at_modulus(1.5 * c.material.g1); // validates
   }
   if (j.contains("layer")) {
     const json& l = j["layer"];
@@ -119,7 +119,7 @@ SweepConfig parse_sweep_config(const std::string& json_text, const std::string& 
   read_axis(j, "roughness", c.roughness);
   read_axis(j, "modulus", c.modulus);
   c.surfaces_per_point = integer_at(j, "surfaces_per_point", "", c.surfaces_per_point, 1, 100000);
-  c.seed = integer_at(j, "seed", "", c.seed, 0, 0x1p53);  // doubles hold every integer up to 2^53
+  c.seed = integer_at(j, "seed", "", c.seed, 0, 0x1p53); // doubles hold every integer up to 2^53
   if (j.contains("independent_surfaces")) {
     if (!j["independent_surfaces"].is_boolean()) throw InputError("independent_surfaces", NAN, "true or false");
     c.independent_surfaces = j["independent_surfaces"].get<bool>();
@@ -152,7 +152,8 @@ std::vector<SweepTask> sweep_tasks(const SweepConfig& c) {
     for (double rv : r)
       for (double pv : p) {
         for (int s = 0; s < c.surfaces_per_point; ++s) {
-          const std::size_t index = point * static_cast<std::size_t>(c.surfaces_per_point) + static_cast<std::size_t>(s);
+          const std::size_t index =
+              point * static_cast<std::size_t>(c.surfaces_per_point) + static_cast<std::size_t>(s);
           // Common random numbers by default: sample s uses the same random surface shape (scaled to
           // each R_a) at every grid point, so differences between points come from the inputs, not
           // from the draw. independent_surfaces gives every task its own surface (the thesis's way).

@@ -18,8 +18,8 @@ const char* const sweep_csv_header =
 std::string format_row(const SweepRow& r) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "%zu,%zu,%d,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g",
-                r.index, r.point, r.sample, static_cast<unsigned long long>(r.seed), r.pressure, r.roughness,
-                r.modulus, r.friction_force, r.limiting_displacement, r.coefficient, r.shear_strength, r.real_area,
+                r.index, r.point, r.sample, static_cast<unsigned long long>(r.seed), r.pressure, r.roughness, r.modulus,
+                r.friction_force, r.limiting_displacement, r.coefficient, r.shear_strength, r.real_area,
                 r.area_fraction, r.friction_force_valid ? 1 : 0, r.limiting_displacement_valid ? 1 : 0, r.seconds);
   return buf;
 }
@@ -31,8 +31,8 @@ bool parse_row(const std::string& line, SweepRow& r) {
   int used = 0, fs_valid = -1, dl_valid = -1;
   const int n = std::sscanf(line.c_str(), "%zu,%zu,%d,%llu,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%lg,%d,%d,%lg%n", &r.index,
                             &r.point, &r.sample, &seed, &r.pressure, &r.roughness, &r.modulus, &r.friction_force,
-                            &r.limiting_displacement, &r.coefficient, &r.shear_strength, &r.real_area,
-                            &r.area_fraction, &fs_valid, &dl_valid, &r.seconds, &used);
+                            &r.limiting_displacement, &r.coefficient, &r.shear_strength, &r.real_area, &r.area_fraction,
+                            &fs_valid, &dl_valid, &r.seconds, &used);
   r.seed = seed;
   r.friction_force_valid = fs_valid == 1;
   r.limiting_displacement_valid = dl_valid == 1;
@@ -63,7 +63,7 @@ std::vector<SweepRow> read_rows(const std::string& path, bool& torn_tail) {
       rows.push_back(r);
       continue;
     }
-    if (last) {  // no newline yet: the writer died in the middle of this row
+    if (last) { // no newline yet: the writer died in the middle of this row
       torn_tail = true;
       break;
     }
@@ -91,7 +91,8 @@ void replace_results(const std::string& path, const std::vector<SweepRow>& rows)
   try {
     runtime::write_file_atomically(path, text);
   } catch (const std::runtime_error& e) {
-    throw InputError(std::string("sweep results: ") + e.what() + " (disk full or no permission?)", NAN, "a writable path");
+    throw InputError(std::string("sweep results: ") + e.what() + " (disk full or no permission?)", NAN,
+                     "a writable path");
   }
 }
 

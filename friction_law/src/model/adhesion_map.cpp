@@ -65,8 +65,8 @@ double maugis_parameter_from_dugdale_stress(double dugdale_stress, double radius
   require_positive("R [m]", radius);
   require_positive("W12 [J/m^2]", work_of_adhesion);
   require_positive("E* [Pa]", effective_modulus);
-  const double lambda = dugdale_stress / effective_modulus *
-                        std::cbrt(9.0 * radius * effective_modulus / (2.0 * pi * work_of_adhesion));
+  const double lambda =
+      dugdale_stress / effective_modulus * std::cbrt(9.0 * radius * effective_modulus / (2.0 * pi * work_of_adhesion));
   return require_finite_result("lambda", lambda);
 }
 
@@ -113,8 +113,8 @@ AdhesionRegime classify_adhesion_regime(double lambda, double normalised_load) {
   return AdhesionRegime::dmt;
 }
 
-AdhesionMapPoint locate_on_adhesion_map(double radius, double normal_force, double youngs_modulus,
-                                        double poisson_ratio, double work_of_adhesion, double z0) {
+AdhesionMapPoint locate_on_adhesion_map(double radius, double normal_force, double youngs_modulus, double poisson_ratio,
+                                        double work_of_adhesion, double z0) {
   AdhesionMapPoint p{};
   p.effective_modulus = effective_modulus_rigid_flat(youngs_modulus, poisson_ratio);
   p.mu_T = tabor_parameter(radius, work_of_adhesion, p.effective_modulus, z0);

@@ -44,12 +44,12 @@ namespace {
 AsperityContactState contact_state(const AsperityInputs& in, double normal_compliance, double tangential_compliance) {
   const double fn = in.normal.normal_load;
   if (!in.adhesion) {
-    const double a = std::cbrt(3.0 * in.radius * fn * normal_compliance / 8.0);  // eq. B.3
-    return {a, 4.0 * a / (pi * in.radius * normal_compliance), fn, tangential_compliance};  // eq. B.4
+    const double a = std::cbrt(3.0 * in.radius * fn * normal_compliance / 8.0);            // eq. B.3
+    return {a, 4.0 * a / (pi * in.radius * normal_compliance), fn, tangential_compliance}; // eq. B.4
   }
   const double wv = loading_work_of_adhesion(*in.adhesion, in.material);
   const auto c = viscoelastic_jkr_contact(in.radius, fn, normal_compliance, in.adhesion->work_of_adhesion, wv);
-  return {c.compressive_radius, c.peak_pressure, c.apparent_load, tangential_compliance};  // §4.6.4
+  return {c.compressive_radius, c.peak_pressure, c.apparent_load, tangential_compliance}; // §4.6.4
 }
 
 // Right-hand side of eq. 4.61: 3 π a φ (2 − ν) / 16, the Mindlin edge slip per unit mean shear stress.
@@ -66,8 +66,8 @@ StaticFriction assemble(const AsperityInputs& in, double t_max, const AsperityCo
   r.sliding_at_start = at_start;
   r.t_max = t_max;
   r.static_friction_force = fs;
-  r.static_friction_coefficient = fs / s.total_normal_load;                                // eq. 4.58, 4.49
-  r.limiting_displacement = a > 0.0 ? 3.0 * fs * s.tangential_compliance * (2.0 - nu) / (8.0 * a) : 0.0;  // eq. 4.59
+  r.static_friction_coefficient = fs / s.total_normal_load; // eq. 4.58, 4.49
+  r.limiting_displacement = a > 0.0 ? 3.0 * fs * s.tangential_compliance * (2.0 - nu) / (8.0 * a) : 0.0; // eq. 4.59
   r.contact_radius = a;
   r.peak_pressure = s.peak_pressure;
   r.mean_shear_strength = a > 0.0 ? fs / (pi * a * a) : 0.0;
@@ -95,7 +95,7 @@ StaticFriction solve_static_friction(const AsperityInputs& in, const SolverOptio
     return layer_compliance(in.layer, t) - edge_slip_per_shear_stress(asperity_contact_state(in, t), nu);
   };
   const double g0 = g(0.0);
-  if (g0 >= 0.0)  // the layer cannot hold even at t = 0: immediate gross sliding, F_s = 0
+  if (g0 >= 0.0) // the layer cannot hold even at t = 0: immediate gross sliding, F_s = 0
     return assemble(in, 0.0, asperity_contact_state(in, 0.0), 0.0, 0, true);
 
   // a(t) φ(t) is non-decreasing (creep), between its values at t = 0 and t → ∞, so the first
@@ -109,7 +109,7 @@ StaticFriction solve_static_friction(const AsperityInputs& in, const SolverOptio
   const double t_lo = std::max(0.0, crossing_time(rhs_0) * (1.0 - 1e-12));
   double t_hi = std::max(crossing_time(rhs_inf), 1e-300) * (1.0 + 1e-9);
   double g_hi = g(t_hi);
-  for (int k = 0; k < 64 && g_hi < 0.0; ++k) g_hi = g(t_hi *= 2.0);  // rounding guard only
+  for (int k = 0; k < 64 && g_hi < 0.0; ++k) g_hi = g(t_hi *= 2.0); // rounding guard only
 
   // The first crossing matters (the layer gives way the first time it cannot hold): scan upward
   // from t_lo and bracket the first sign change; geometric steps when the interval spans decades.
@@ -153,7 +153,7 @@ std::vector<PreSlidingPoint> pre_sliding_curve(const AsperityInputs& in, const S
     const auto s = asperity_contact_state(in, t);
     const double ft = std::min(in.loading.force(t), fs);
     const double delta = tangential_displacement(s.contact_radius, ft, fs, 2.0 * s.tangential_compliance,
-                                                 in.poisson_ratio);  // eq. 4.44
+                                                 in.poisson_ratio); // eq. 4.44
     curve.push_back({t, ft, delta, stick_radius(s.contact_radius, ft, fs)});
   }
   return curve;

@@ -20,8 +20,8 @@ double primitive(double xi, double eta) {
 
 double love_rectangle_displacement(double x, double y, double a, double b) {
   // u = (1/(π E*)) ∫∫_rectangle dx' dy' / |r − r'| (Johnson eq. 3.25 with ν folded into E*).
-  const double f = primitive(x + a, y + b) - primitive(x + a, y - b) - primitive(x - a, y + b) +
-                   primitive(x - a, y - b);
+  const double f =
+      primitive(x + a, y + b) - primitive(x + a, y - b) - primitive(x - a, y + b) + primitive(x - a, y - b);
   return f / std::numbers::pi;
 }
 
@@ -85,7 +85,8 @@ void Compliance::convolve_buffer() {
     auto real = fft_.real();
     const std::size_t mx = fft_.nx();
     for (std::size_t j = 0; j < ny_; ++j)
-      std::fill(real.begin() + static_cast<std::ptrdiff_t>(j * mx + nx_), real.begin() + static_cast<std::ptrdiff_t>((j + 1) * mx), 0.0);
+      std::fill(real.begin() + static_cast<std::ptrdiff_t>(j * mx + nx_),
+                real.begin() + static_cast<std::ptrdiff_t>((j + 1) * mx), 0.0);
     std::fill(real.begin() + static_cast<std::ptrdiff_t>(ny_ * mx), real.end(), 0.0);
   }
   fft_.forward();

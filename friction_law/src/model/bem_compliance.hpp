@@ -36,8 +36,7 @@ public:
   // The same with the loops fused into the caller's passes: in(i) yields the input of cell i, and
   // out(i, v) receives K·in at cell i (for E* = 1). Saves the memory passes of copying, which on
   // large grids cost as much as the FFTs.
-  template <class In, class Out>
-  void apply(In&& in, Out&& out) {
+  template <class In, class Out> void apply(In&& in, Out&& out) {
     auto real = fft_.real();
     const std::size_t mx = fft_.nx();
     for (std::size_t j = 0; j < ny_; ++j)
@@ -55,8 +54,8 @@ private:
 
   std::size_t nx_, ny_;
   bool periodic_;
-  RealFft2d fft_;                // nx × ny (periodic) or 2nx × 2ny (padded)
-  std::vector<double> kernel_;   // real half spectrum of K, including FFTW's 1/(count) normalisation
+  RealFft2d fft_;              // nx × ny (periodic) or 2nx × 2ny (padded)
+  std::vector<double> kernel_; // real half spectrum of K, including FFTW's 1/(count) normalisation
   double self_compliance_ = 0.0;
 };
 

@@ -141,8 +141,8 @@ BemSolution BemSolver::solve_under_load(const HeightMap& s, double modulus, doub
   const auto* start = warm_pressure(warm, s);
   // Cold start: PK's uniform pressure; the iteration releases the cells that pull on the flat.
   std::vector<double> p = start && has_load(*start) ? *start : std::vector<double>(s.size(), 1.0);
-  detail::PkProblem pr{s.heights(), 1.0 / modulus, true, load / (s.dx() * s.dy()), 0.0, o.relative_tolerance,
-                       o.max_iterations};
+  detail::PkProblem pr{s.heights(),          1.0 / modulus,   true, load / (s.dx() * s.dy()), 0.0,
+                       o.relative_tolerance, o.max_iterations};
   return assemble(s, detail::solve_polonsky_keer(impl_->compliance_, pr, std::move(p)), o.relative_tolerance);
 }
 
@@ -170,7 +170,7 @@ BemSolution BemSolver::solve_at_mean_gap(const HeightMap& s, double modulus, dou
                                          const BemSolution* warm) {
   validate_surface(*this, s, modulus, o);
   require_positive("BEM mean gap", mean_gap);
-  const double untouched = max_height(s) - mean_height(s);  // mean gap when the flat first touches
+  const double untouched = max_height(s) - mean_height(s); // mean gap when the flat first touches
   if (mean_gap >= untouched) return no_contact(s, mean_height(s) + mean_gap);
   // Periodic: u has zero mean, so the mean gap fixes the flat directly (z_f = mean(h) + mean gap).
   if (periodic()) return solve_at_approach(s, modulus, untouched - mean_gap, o, warm);
@@ -196,7 +196,8 @@ BemSolution BemSolver::solve_at_mean_gap(const HeightMap& s, double modulus, dou
   const double tolerance = o.relative_tolerance * height_range(s);
   const auto root = find_bracketed_root(f, lo, hi, f_lo, f_hi, 1e-14, tolerance, 200);
   if (!root.converged)
-    throw NumericalError("BEM: mean-gap root search did not converge (mean gap off by " + std::to_string(root.fx) + " m)");
+    throw NumericalError("BEM: mean-gap root search did not converge (mean gap off by " + std::to_string(root.fx) +
+                         " m)");
   // The last evaluation need not be the root's; solve there once more (warm, so cheap).
   if (std::abs(mean_gap - last.mean_gap) > tolerance) f(root.x);
   last.iterations = iterations;

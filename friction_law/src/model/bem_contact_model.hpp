@@ -9,11 +9,11 @@ namespace friction_law::model::detail {
 
 struct BemContactOutcome {
   PressureSpots spots;
-  HeightMap pressure;    // [Pa] as "heights", same grid as the surface
-  double total_load;     // Σ p dA [N]
-  double contact_area;   // [m²]
-  double mean_gap;       // [m]
-  double max_pressure;   // [Pa]
+  HeightMap pressure;  // [Pa] as "heights", same grid as the surface
+  double total_load;   // Σ p dA [N]
+  double contact_area; // [m²]
+  double mean_gap;     // [m]
+  double max_pressure; // [Pa]
   int iterations;
   double residual;
 };

@@ -15,12 +15,12 @@ namespace {
 // arrays are fused (a 1024² solve is limited by memory traffic as much as by its FFTs), so each
 // function below is one sweep over the cells.
 struct PkState {
-  std::vector<double> p, u, g, t, r;  // pressure, displacement, gap, direction, K t / E*
-  std::vector<unsigned char> active;  // p > 0 at the start of the iteration (the set I_c)
-  double g_norm_old = 0.0;            // Σ_{I_c} g² of the previous iteration
-  bool restart = true;                // δ = 0: steepest descent instead of a conjugate step
-  bool u_exact = true;                // u computed by a convolution (not updated incrementally)
-  double contact_sum = 0.0;           // Σ_{p>0} (h − u), for the load multiplier
+  std::vector<double> p, u, g, t, r; // pressure, displacement, gap, direction, K t / E*
+  std::vector<unsigned char> active; // p > 0 at the start of the iteration (the set I_c)
+  double g_norm_old = 0.0;           // Σ_{I_c} g² of the previous iteration
+  bool restart = true;               // δ = 0: steepest descent instead of a conjugate step
+  bool u_exact = true;               // u computed by a convolution (not updated incrementally)
+  double contact_sum = 0.0;          // Σ_{p>0} (h − u), for the load multiplier
   std::size_t contact_count = 0;
 };
 
@@ -83,12 +83,11 @@ double direction_and_step(Compliance& k, const PkProblem& pr, PkState& s, const 
   s.restart = false;
   double sum_r = 0.0, sum_t = 0.0, sum_gt = 0.0, sum_rt = 0.0;
   std::size_t count = 0;
-  k.apply(
-      [&](std::size_t i) { return s.t[i] = s.active[i] ? s.g[i] + beta * s.t[i] : 0.0; },
-      [&](std::size_t i, double v) {
-        const double r = s.r[i] = pr.inverse_modulus * v;
-        if (s.active[i]) sum_r += r, sum_t += s.t[i], sum_gt += s.g[i] * s.t[i], sum_rt += r * s.t[i], ++count;
-      });
+  k.apply([&](std::size_t i) { return s.t[i] = s.active[i] ? s.g[i] + beta * s.t[i] : 0.0; },
+          [&](std::size_t i, double v) {
+            const double r = s.r[i] = pr.inverse_modulus * v;
+            if (s.active[i]) sum_r += r, sum_t += s.t[i], sum_gt += s.g[i] * s.t[i], sum_rt += r * s.t[i], ++count;
+          });
   const double r_mean = pr.load_controlled && count > 0 ? sum_r / static_cast<double>(count) : 0.0;
   const double den = sum_rt - r_mean * sum_t;
   if (!std::isfinite(sum_gt) || !std::isfinite(den)) throw NumericalError("BEM: step length became NaN or infinite");
@@ -150,8 +149,8 @@ PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<dou
   const std::size_t n = pr.heights.size();
   const auto [lo, hi] = std::minmax_element(pr.heights.begin(), pr.heights.end());
   const double height_range = *hi - *lo;
-  PkState s{std::move(initial_pressure), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n, 0.0),
-            std::vector<double>(n, 0.0), std::vector<unsigned char>(n, 0)};
+  PkState s{std::move(initial_pressure), std::vector<double>(n),      std::vector<double>(n),
+            std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<unsigned char>(n, 0)};
   if (pr.load_controlled) {
     double sum = 0.0;
     for (double v : s.p) sum += v;
@@ -177,7 +176,7 @@ PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<dou
     }
     ++iterations;
     const double tau = direction_and_step(k, pr, s, sums);
-    if (tau == 0.0) {  // only the overlap step can make progress
+    if (tau == 0.0) { // only the overlap step can make progress
       std::fill(s.t.begin(), s.t.end(), 0.0);
       std::fill(s.r.begin(), s.r.end(), 0.0);
     }

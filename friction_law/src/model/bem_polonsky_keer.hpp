@@ -11,19 +11,19 @@
 namespace friction_law::model::detail {
 
 struct PkProblem {
-  std::span<const double> heights;  // h, nx·ny values
-  double inverse_modulus;           // 1/E* [1/Pa]
-  bool load_controlled;             // true: Σp = pressure_sum; false: the flat at flat_height
-  double pressure_sum = 0.0;        // Σ p over cells [Pa] (= W/(dx dy))
-  double flat_height = 0.0;         // z_f [m], heights' coordinate
-  double tolerance;                 // on the residual of BemOptions
+  std::span<const double> heights; // h, nx·ny values
+  double inverse_modulus;          // 1/E* [1/Pa]
+  bool load_controlled;            // true: Σp = pressure_sum; false: the flat at flat_height
+  double pressure_sum = 0.0;       // Σ p over cells [Pa] (= W/(dx dy))
+  double flat_height = 0.0;        // z_f [m], heights' coordinate
+  double tolerance;                // on the residual of BemOptions
   int max_iterations;
 };
 
 struct PkResult {
-  std::vector<double> pressure;      // p [Pa]
-  std::vector<double> displacement;  // u = K p / E* [m], recomputed exactly at the end
-  double flat_height;                // z_f [m] (the load constraint's multiplier under load control)
+  std::vector<double> pressure;     // p [Pa]
+  std::vector<double> displacement; // u = K p / E* [m], recomputed exactly at the end
+  double flat_height;               // z_f [m] (the load constraint's multiplier under load control)
   int iterations;
   double residual;
   bool converged;

@@ -120,8 +120,8 @@ ContactResult solve_statistical(const HeightMap& m, const ContactInputs& in) {
       in.summit_heights == SummitHeightModel::gaussian
           ? gaussian_surface(st.radius, st.density, st.sigma, r.nominal_area)
           : StatisticalSurface{st.radius, st.density, SummitHeights::empirical(std::move(heights)), r.nominal_area};
-  const auto c = statistical_contact_under_load(surface, in.friction.material, in.time, in.total_load,
-                                                in.relative_tolerance);
+  const auto c =
+      statistical_contact_under_load(surface, in.friction.material, in.time, in.total_load, in.relative_tolerance);
   // Summit classes as spots: each node is A_n η w summits of radius β at one indentation (eq. 5.4).
   std::vector<FrictionSpot> spots;
   const double count = r.nominal_area * st.density;
@@ -129,7 +129,7 @@ ContactResult solve_statistical(const HeightMap& m, const ContactInputs& in) {
     const double f = summit_load(st.radius, node.indentation, r.compliance);
     if (f > 0.0 && node.weight > 0.0) spots.push_back({st.radius, f, count * node.weight});
     const double a2 = st.radius * node.indentation;
-    r.peak_pressure = std::max(r.peak_pressure, 1.5 * f / (std::numbers::pi * a2));  // eq. B.4 at r = 0
+    r.peak_pressure = std::max(r.peak_pressure, 1.5 * f / (std::numbers::pi * a2)); // eq. B.4 at r = 0
   }
   r.friction = solve_multi_asperity_friction(spots, in.friction);
   // The map's own summits above the flat, for the per-summit table (Fig. 5.8): the expected-value
@@ -143,7 +143,7 @@ ContactResult solve_statistical(const HeightMap& m, const ContactInputs& in) {
   }
   r.n_spots = c.n_contacts;
   r.real_area = c.real_area;
-  r.separation = c.separation + st.mean_height;  // from the mean summit height to the mean plane
+  r.separation = c.separation + st.mean_height; // from the mean summit height to the mean plane
   r.summit_radius = st.radius, r.summit_density = st.density, r.summit_sigma = st.sigma;
   double largest = 0.0;
   for (const auto& s : r.spots) largest = std::max(largest, s.contact_area);
@@ -168,7 +168,8 @@ ContactResult solve_deterministic(const HeightMap& m, const ContactInputs& in) {
   r.iterations = c.iterations;
   if (c.passed_load_maximum)
     r.warnings.push_back("the equivalent asperities percolate before carrying the load (largest load on the way " +
-                         std::to_string(c.scan_peak_load) + " N): one spot spanning most of the map carries it (the dominant asperity of Fig. 6.18), "
+                         std::to_string(c.scan_peak_load) +
+                         " N): one spot spanning most of the map carries it (the dominant asperity of Fig. 6.18), "
                          "far beyond the paraboloid equivalence of app. A");
   if (in.keep_fields) {
     r.pressure_field = hertz_pressure_map(m, c, in.spots.periodic);
@@ -189,7 +190,8 @@ ContactResult solve_bem(const HeightMap& m, const ContactInputs& in) {
   r.friction = solve_multi_asperity_friction(spots, in.friction);
   for (std::size_t k = 0; k < spots.size(); ++k) {
     const auto& s = b.spots.spots[k];
-    r.spots.push_back({s.contact_area, s.moments.centroid_x, s.moments.centroid_y, s.peak_pressure, r.friction.spots[k]});
+    r.spots.push_back(
+        {s.contact_area, s.moments.centroid_x, s.moments.centroid_y, s.peak_pressure, r.friction.spots[k]});
   }
   r.n_spots = static_cast<double>(spots.size());
   r.real_area = b.contact_area;

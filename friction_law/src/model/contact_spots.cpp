@@ -78,8 +78,10 @@ private:
       }
     }
     SpotMoments m = moments(queue.size(), sx, sy, sxx, syy, excess, peak, wraps);
-    m.centroid_x = periodic_coordinate(m.centroid_x + static_cast<double>(i0) * f_.dx, f_.dx * static_cast<double>(f_.nx));
-    m.centroid_y = periodic_coordinate(m.centroid_y + static_cast<double>(j0) * f_.dy, f_.dy * static_cast<double>(f_.ny));
+    m.centroid_x =
+        periodic_coordinate(m.centroid_x + static_cast<double>(i0) * f_.dx, f_.dx * static_cast<double>(f_.nx));
+    m.centroid_y =
+        periodic_coordinate(m.centroid_y + static_cast<double>(j0) * f_.dy, f_.dy * static_cast<double>(f_.ny));
     return m;
   }
 
@@ -96,7 +98,7 @@ private:
     // spot's ellipticity at dy/dx instead of 0/0.
     m.variance_x = std::max(0.0, sxx / count - mx * mx) + f_.dx * f_.dx / 12.0;
     m.variance_y = std::max(0.0, syy / count - my * my) + f_.dy * f_.dy / 12.0;
-    m.centroid_x = mx;  // relative to the seed cell until fill() adds it
+    m.centroid_x = mx; // relative to the seed cell until fill() adds it
     m.centroid_y = my;
     m.wraps = wraps;
     return m;
@@ -112,7 +114,8 @@ private:
 
   std::span<const std::pair<int, int>> neighbours() const {
     static constexpr std::pair<int, int> four[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    static constexpr std::pair<int, int> eight[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    static constexpr std::pair<int, int> eight[] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
+                                                    {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
     if (o_.connectivity == Connectivity::four) return four;
     return eight;
   }
@@ -121,7 +124,7 @@ private:
   double threshold_;
   SpotOptions o_;
   std::vector<int> labels_;
-  std::vector<Visit> image_;  // periodic only: unwrapped coordinates at which each cell was labelled
+  std::vector<Visit> image_; // periodic only: unwrapped coordinates at which each cell was labelled
 };
 
 } // namespace

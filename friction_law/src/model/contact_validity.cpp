@@ -21,7 +21,7 @@ ContactValidity assess_validity(const ValidityInputs& in) {
   ContactValidity v;
   v.sliding_area_fraction = in.sliding_area / in.nominal_area;
   v.largest_spot_fraction = in.largest_spot_area / in.nominal_area;
-  if (v.sliding_area_fraction > 1.0) {  // the spots' description itself fails: both quantities
+  if (v.sliding_area_fraction > 1.0) { // the spots' description itself fails: both quantities
     v.friction_force = v.limiting_displacement = false;
     v.limits.push_back("the spots' areas at sliding sum to " + percent(v.sliding_area_fraction) +
                        " of the nominal area (> 100 %: full contact, F_s overestimated)");

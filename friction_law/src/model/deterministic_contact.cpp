@@ -19,17 +19,17 @@ EquivalentAsperity equivalent_asperity(const SpotMoments& s, double separation, 
   e.volume = s.excess;
   e.ellipticity = std::sqrt(s.variance_y / s.variance_x);
   const double a2 = s.area * s.area;
-  e.radius_x = a2 / (4.0 * pi * s.excess * e.ellipticity);                  // eq. A.1
-  e.radius_y = e.radius_x * e.ellipticity * e.ellipticity;                  // eq. A.2
+  e.radius_x = a2 / (4.0 * pi * s.excess * e.ellipticity); // eq. A.1
+  e.radius_y = e.radius_x * e.ellipticity * e.ellipticity; // eq. A.2
   e.equivalent_radius = std::sqrt(e.radius_x * e.radius_y);
-  const double half_lx = std::sqrt(s.area / (pi * e.ellipticity));          // L_x / 2 of the ellipse of area A
-  e.indentation = half_lx * half_lx / (2.0 * e.radius_x);                   // eq. A.3: z − d (= 2V/A)
+  const double half_lx = std::sqrt(s.area / (pi * e.ellipticity)); // L_x / 2 of the ellipse of area A
+  e.indentation = half_lx * half_lx / (2.0 * e.radius_x);          // eq. A.3: z − d (= 2V/A)
   e.height = separation + e.indentation;
   const double r = e.equivalent_radius, d = e.indentation;
-  e.load = 8.0 / 3.0 * std::sqrt(r) * d * std::sqrt(d) / compliance;         // eq. B.3 with a² = R δ
+  e.load = 8.0 / 3.0 * std::sqrt(r) * d * std::sqrt(d) / compliance; // eq. B.3 with a² = R δ
   e.contact_radius = std::sqrt(r * d);
   e.contact_area = pi * r * d;
-  e.peak_pressure = 1.5 * e.load / e.contact_area;                         // eq. B.4 at r = 0
+  e.peak_pressure = 1.5 * e.load / e.contact_area; // eq. B.4 at r = 0
   e.centroid_x = s.centroid_x;
   e.centroid_y = s.centroid_y;
   e.wraps = s.wraps;
@@ -47,8 +47,8 @@ std::vector<double> centred_heights(const HeightMap& m) {
   return z;
 }
 
-DeterministicContact contact_from(const HeightMap& m, std::span<const double> z, double separation,
-                                  double compliance, const SpotOptions& options) {
+DeterministicContact contact_from(const HeightMap& m, std::span<const double> z, double separation, double compliance,
+                                  const SpotOptions& options) {
   const SpotLabelling spots = find_spots({m.nx(), m.ny(), m.dx(), m.dy(), z}, separation, options);
   DeterministicContact c{};
   c.separation = separation;
@@ -75,8 +75,8 @@ double total_load(const HeightMap& m, std::span<const double> z, double d, doubl
 
 } // namespace
 
-DeterministicContact deterministic_contact_at_separation(const HeightMap& surface, double separation,
-                                                         double compliance, const SpotOptions& options) {
+DeterministicContact deterministic_contact_at_separation(const HeightMap& surface, double separation, double compliance,
+                                                         const SpotOptions& options) {
   require_positive("compliance", compliance);
   if (!std::isfinite(separation)) throw InputError("separation", separation, "finite");
   const auto z = centred_heights(surface);
@@ -102,7 +102,7 @@ DeterministicContact deterministic_contact_under_load(const HeightMap& surface, 
   };
   auto scan = [&](double x) {
     const double f = residual(x);
-    if (f < 0.0) {  // only loads met before the flat carries the requested one
+    if (f < 0.0) { // only loads met before the flat carries the requested one
       peak = std::max(peak, (f + 1.0) * load);
       dropped = dropped || (f + 1.0) * load < 0.95 * peak;
     }
@@ -119,8 +119,8 @@ DeterministicContact deterministic_contact_under_load(const HeightMap& surface, 
   }
   double x_root = x;
   if (f > 0.0) {
-    const RootResult root = find_bracketed_root(residual, x_prev, x, f_prev, f, relative_tolerance,
-                                                relative_tolerance, 400);
+    const RootResult root =
+        find_bracketed_root(residual, x_prev, x, f_prev, f, relative_tolerance, relative_tolerance, 400);
     if (!root.converged) throw NumericalError("deterministic contact: separation root did not converge");
     x_root = root.x;
   }

@@ -38,14 +38,15 @@ SpotFriction spot_friction(const FrictionSpot& spot, const MultiAsperityFriction
   require_positive("spot radius", spot.radius);
   require_positive("spot normal load", spot.normal_load);
   require_positive("spot multiplicity", spot.multiplicity);
-  const StaticFriction sf = solve_static_friction(single_asperity(spot, in));  // eq. 4.61
-  SpotFriction r{spot.radius, spot.normal_load, spot.multiplicity, sf.sliding_at_start, sf.t_max,
-                 sf.contact_radius, 0.0, 0.0, 0.0, 0.0};
+  const StaticFriction sf = solve_static_friction(single_asperity(spot, in)); // eq. 4.61
+  SpotFriction r{
+      spot.radius, spot.normal_load, spot.multiplicity, sf.sliding_at_start, sf.t_max, sf.contact_radius, 0.0, 0.0, 0.0,
+      0.0};
   r.indentation = sf.contact_radius * sf.contact_radius / spot.radius;
   if (!sf.sliding_at_start) {
     r.limiting_displacement = in.displacement_rate * sf.t_max;
     r.static_friction_force =
-        r.limiting_displacement * spot.normal_load / ((2.0 - in.poisson_ratio) * r.indentation);  // eq. 5.16 at t_s
+        r.limiting_displacement * spot.normal_load / ((2.0 - in.poisson_ratio) * r.indentation); // eq. 5.16 at t_s
     r.friction_coefficient = r.static_friction_force / spot.normal_load;
   }
   require_finite_result("spot static friction force", r.static_friction_force);
@@ -58,11 +59,11 @@ double spot_tangential_load(const SpotFriction& s, const MultiAsperityFrictionIn
   const double k = 2.0 - in.poisson_ratio;
   if (t >= s.t_max) {
     if (in.sliding == SlidingSpotLoad::held_at_sliding) return s.static_friction_force;
-    return delta_t * s.normal_load / (k * indentation_at(s, in, t));  // eq. 5.16 with the current δ_t
+    return delta_t * s.normal_load / (k * indentation_at(s, in, t)); // eq. 5.16 with the current δ_t
   }
   const double u = t / s.t_max;
-  const double bracket = -std::expm1(2.0 / 3.0 * std::log1p(-u));     // 1 − (1 − t/t_s)^{2/3}
-  return delta_t * s.normal_load * u / (k * indentation_at(s, in, t) * bracket);  // eq. 5.17
+  const double bracket = -std::expm1(2.0 / 3.0 * std::log1p(-u));                // 1 − (1 − t/t_s)^{2/3}
+  return delta_t * s.normal_load * u / (k * indentation_at(s, in, t) * bracket); // eq. 5.17
 }
 
 MultiAsperityFriction solve_multi_asperity_friction(std::span<const FrictionSpot> spots,

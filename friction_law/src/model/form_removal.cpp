@@ -33,7 +33,7 @@ double z_of(const HeightMap& m, std::size_t i, std::size_t j, const Scaling& s) 
 
 // A circle (2D) or sphere (3D) in scaled coordinates; `up` means the map is the upper cap.
 struct Ball {
-  Eigen::Vector3d centre;  // (xc, yc, zc); unused components zero
+  Eigen::Vector3d centre; // (xc, yc, zc); unused components zero
   double radius;
   bool up;
 };
@@ -58,7 +58,7 @@ Ball algebraic_fit(const HeightMap& m, const Scaling& s, bool use_x, bool use_y)
       ata += a * a.transpose();
       atb -= a * (x * x + y * y + z * z);
     }
-  if (!use_x) ata(0, 0) = 1.0;  // the unused coordinate is identically zero: pin its coefficient
+  if (!use_x) ata(0, 0) = 1.0; // the unused coordinate is identically zero: pin its coefficient
   if (!use_y) ata(1, 1) = 1.0;
   const Eigen::Vector4d p = ata.ldlt().solve(atb);
   Ball b;
@@ -67,7 +67,7 @@ Ball algebraic_fit(const HeightMap& m, const Scaling& s, bool use_x, bool use_y)
   if (!(r2 > 0.0) || !std::isfinite(r2))
     throw NumericalError("form removal: the heights are not close to a sphere or cylinder (algebraic fit failed)");
   b.radius = std::sqrt(r2);
-  b.up = b.centre.z() < 0.0;  // centre below the mean height: the map is the upper cap
+  b.up = b.centre.z() < 0.0; // centre below the mean height: the map is the upper cap
   return b;
 }
 
@@ -114,7 +114,7 @@ Ball refine(const HeightMap& m, const Scaling& s, Ball b, bool use_x, bool use_y
       trial.radius += t * step(3);
       trial_cost = trial.radius > 0.0 ? residual_cost(m, s, trial, use_x, use_y) : INFINITY;
     }
-    if (!(trial_cost < cost)) break;  // no descent left: converged (or exact data, cost 0)
+    if (!(trial_cost < cost)) break; // no descent left: converged (or exact data, cost 0)
     const bool converged = cost - trial_cost <= 1e-14 * cost;
     b = trial;
     cost = trial_cost;
@@ -124,7 +124,8 @@ Ball refine(const HeightMap& m, const Scaling& s, Ball b, bool use_x, bool use_y
 }
 
 HeightMap subtract_ball(const HeightMap& map, bool use_x, bool use_y, const std::string& name) {
-  if (map.size() < 5) throw InputError("number of points", static_cast<double>(map.size()), ">= 5 for a " + name + " fit");
+  if (map.size() < 5)
+    throw InputError("number of points", static_cast<double>(map.size()), ">= 5 for a " + name + " fit");
   const Scaling s = scaling_of(map);
   const Ball b = refine(map, s, algebraic_fit(map, s, use_x, use_y), use_x, use_y);
   HeightMap out = map;

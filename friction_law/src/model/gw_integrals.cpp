@@ -26,7 +26,7 @@ double integrand(double s, void* p) {
 }
 
 double by_quadrature(double n, double h) {
-  gsl_set_error_handler_off();  // report through the status, never abort the caller
+  gsl_set_error_handler_off(); // report through the status, never abort the caller
   gsl_integration_workspace* w = gsl_integration_workspace_alloc(200);
   QuadratureParams params{n, h};
   gsl_function f{&integrand, &params};

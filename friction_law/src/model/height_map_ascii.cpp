@@ -20,15 +20,19 @@ struct AsciiHeader {
 
 void read_header_entry(AsciiHeader& h, const std::string& key, const std::string& value, const std::string& source,
                        std::size_t line) {
-  if (key == "dx") h.dx = length_with_unit(value, key, source, line);
-  else if (key == "dy") h.dy = length_with_unit(value, key, source, line);
-  else if (key == "units") h.z_factor = unit_factor(value, "units", source, line);
+  if (key == "dx")
+    h.dx = length_with_unit(value, key, source, line);
+  else if (key == "dy")
+    h.dy = length_with_unit(value, key, source, line);
+  else if (key == "units")
+    h.z_factor = unit_factor(value, "units", source, line);
   else if (key == "nx" || key == "ny") {
     const auto v = parse_double(value);
     if (!v || *v < 1 || *v != std::floor(*v)) fail(source, line, key + " = '" + value + "' must be an integer >= 1");
     (key == "nx" ? h.nx : h.ny) = *v;
   } else if (key.rfind("meta.", 0) == 0) {
-    if (!valid_metadata_key(key.substr(5))) fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
+    if (!valid_metadata_key(key.substr(5)))
+      fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
     check_metadata_value(value, key, source, line);
     h.metadata[key.substr(5)] = value;
   }
@@ -45,7 +49,7 @@ HeightMap read_matrix(std::istream& in, const std::string& source) {
     const std::string t = trim(line);
     if (t.empty()) continue;
     if (t[0] == '#') {
-      if (ny > 0) continue;  // comments after the data started are ignored
+      if (ny > 0) continue; // comments after the data started are ignored
       if (const auto e = header_entry(t)) read_header_entry(h, e->first, e->second, source, line_no);
       continue;
     }
@@ -55,8 +59,9 @@ HeightMap read_matrix(std::istream& in, const std::string& source) {
       nx = fields.size();
       first_row_line = line_no;
     } else if (fields.size() != nx) {
-      fail(source, line_no, "row has " + std::to_string(fields.size()) + " values, but the first row (line " +
-                                std::to_string(first_row_line) + ") has " + std::to_string(nx));
+      fail(source, line_no,
+           "row has " + std::to_string(fields.size()) + " values, but the first row (line " +
+               std::to_string(first_row_line) + ") has " + std::to_string(nx));
     }
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const auto v = parse_double(fields[k]);
@@ -70,10 +75,11 @@ HeightMap read_matrix(std::istream& in, const std::string& source) {
   if (!h.dy) fail(source, line_no, "missing header line '# dy = <spacing> [m|mm|um|nm]'");
   if (ny == 0) fail(source, line_no, "no data rows");
   if (h.nx && *h.nx != static_cast<double>(nx))
-    fail(source, line_no, "header says nx = " + format_number(*h.nx) + " but rows have " + std::to_string(nx) + " values");
+    fail(source, line_no,
+         "header says nx = " + format_number(*h.nx) + " but rows have " + std::to_string(nx) + " values");
   if (h.ny && *h.ny != static_cast<double>(ny))
-    fail(source, line_no, "header says ny = " + format_number(*h.ny) + " but the file has " + std::to_string(ny) +
-                              " rows (truncated?)");
+    fail(source, line_no,
+         "header says ny = " + format_number(*h.ny) + " but the file has " + std::to_string(ny) + " rows (truncated?)");
   HeightMap map = checked_map(nx, ny, *h.dx, *h.dy, std::move(z), source);
   for (const auto& [k, v] : h.metadata) map.set_metadata(k, v);
   return map;

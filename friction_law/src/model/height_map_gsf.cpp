@@ -20,8 +20,8 @@ using namespace text_io;
 constexpr const char* magic = "Gwyddion Simple Field 1.0";
 
 struct GsfHeader {
-  std::map<std::string, std::string> entries;  // key → value, as written
-  std::map<std::string, std::size_t> lines;    // key → header line number
+  std::map<std::string, std::string> entries; // key → value, as written
+  std::map<std::string, std::size_t> lines;   // key → header line number
 };
 
 GsfHeader parse_header(const std::string& text, const std::string& source) {
@@ -29,7 +29,8 @@ GsfHeader parse_header(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  if (trim(line) != magic) fail(source, 1, "not a Gwyddion Simple Field file: first line must be '" + std::string(magic) + "'");
+  if (trim(line) != magic)
+    fail(source, 1, "not a Gwyddion Simple Field file: first line must be '" + std::string(magic) + "'");
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -64,12 +65,13 @@ double required_length(const GsfHeader& h, const std::string& key, const std::st
 
 double unit_of(const GsfHeader& h, const std::string& key, const std::string& source) {
   const auto it = h.entries.find(key);
-  if (it == h.entries.end()) return 1.0;  // Gwyddion's default unit is the metre
+  if (it == h.entries.end()) return 1.0; // Gwyddion's default unit is the metre
   return unit_factor(it->second, key, source, h.lines.at(key));
 }
 
 void copy_metadata(const GsfHeader& h, HeightMap& map, double xy_factor, const std::string& source) {
-  static const char* const known[] = {"XRes", "YRes", "XReal", "YReal", "XYUnits", "ZUnits", "XOffset", "YOffset", "Title"};
+  static const char* const known[] = {"XRes",   "YRes",    "XReal",   "YReal", "XYUnits",
+                                      "ZUnits", "XOffset", "YOffset", "Title"};
   for (const auto& [key, value] : h.entries) {
     if (std::find(std::begin(known), std::end(known), key) != std::end(known)) continue;
     const std::string name = key.rfind("meta.", 0) == 0 ? key.substr(5) : "gsf." + key;
@@ -108,7 +110,7 @@ HeightMap read_field(std::istream& in, const std::string& source) {
   if (nul == std::string::npos)
     throw HeightMapFileError(source + ": truncated GSF file: no NUL byte ends the text header");
   const GsfHeader h = parse_header(bytes.substr(0, nul), source);
-  const std::size_t data_offset = (nul / 4 + 1) * 4;  // 1–4 NULs pad the header to a multiple of 4
+  const std::size_t data_offset = (nul / 4 + 1) * 4; // 1–4 NULs pad the header to a multiple of 4
   if (bytes.size() < data_offset || bytes.find_first_not_of('\0', nul) < data_offset)
     throw HeightMapFileError(source + ": malformed GSF header padding: expected NUL bytes up to offset " +
                              std::to_string(data_offset));
@@ -117,16 +119,17 @@ HeightMap read_field(std::istream& in, const std::string& source) {
   const double lx = required_length(h, "XReal", source) * xy, ly = required_length(h, "YReal", source) * xy;
   const std::size_t expected = 4 * nx * ny, found = bytes.size() - data_offset;
   if (found != expected)
-    throw HeightMapFileError(source + ": " + (found < expected ? "truncated" : "oversized") + " GSF data: XRes·YRes = " +
-                             std::to_string(nx) + "·" + std::to_string(ny) + " float32 values need " +
-                             std::to_string(expected) + " bytes after the header, found " + std::to_string(found));
+    throw HeightMapFileError(source + ": " + (found < expected ? "truncated" : "oversized") +
+                             " GSF data: XRes·YRes = " + std::to_string(nx) + "·" + std::to_string(ny) +
+                             " float32 values need " + std::to_string(expected) + " bytes after the header, found " +
+                             std::to_string(found));
   std::vector<double> z(nx * ny);
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + data_offset);
   for (std::size_t k = 0; k < z.size(); ++k) {
     const float f = float_from_le(data + 4 * k);
     if (!std::isfinite(f))
-      throw HeightMapFileError(source + ": GSF data value " + std::to_string(k) + " (x index " + std::to_string(k % nx) +
-                               ", y index " + std::to_string(k / nx) + ") is not finite");
+      throw HeightMapFileError(source + ": GSF data value " + std::to_string(k) + " (x index " +
+                               std::to_string(k % nx) + ", y index " + std::to_string(k / nx) + ") is not finite");
     z[k] = static_cast<double>(f) * zf;
   }
   HeightMap map = checked_map(nx, ny, lx / static_cast<double>(nx), ly / static_cast<double>(ny), std::move(z), source);
@@ -147,12 +150,13 @@ void write_gsf(const HeightMap& map, std::ostream& out) {
          << "XReal = " << format_number(map.length_x()) << "\nYReal = " << format_number(map.length_y()) << "\n";
   if (const auto x0 = map.metadata_number("x_offset")) header << "XOffset = " << format_number(*x0) << "\n";
   if (const auto y0 = map.metadata_number("y_offset")) header << "YOffset = " << format_number(*y0) << "\n";
-  if (const auto it = map.metadata().find("title"); it != map.metadata().end()) header << "Title = " << it->second << "\n";
+  if (const auto it = map.metadata().find("title"); it != map.metadata().end())
+    header << "Title = " << it->second << "\n";
   header << "XYUnits = m\nZUnits = m\n";
   for (const auto& [k, v] : map.metadata())
     if (k != "title" && k != "x_offset" && k != "y_offset") header << "meta." << k << " = " << v << "\n";
   std::string text = header.str();
-  text.append(4 - text.size() % 4, '\0');  // 1–4 NULs
+  text.append(4 - text.size() % 4, '\0'); // 1–4 NULs
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   std::vector<char> data(4 * map.size());
   const auto z = map.heights();

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,8 +86,8 @@ inline HeightMap checked_map(std::size_t nx, std::size_t ny, double dx, double d
       throw HeightMapFileError(source + ": grid spacing " + name + " = " + format_number(d) +
                                " m after unit conversion (must be a finite number > 0)");
     if (!std::isfinite(static_cast<double>(n) * d))
-      throw HeightMapFileError(source + ": grid extent " + std::to_string(n) + " × " + format_number(d) +
-                               " m along " + name + " overflows a double");
+      throw HeightMapFileError(source + ": grid extent " + std::to_string(n) + " × " + format_number(d) + " m along " +
+                               name + " overflows a double");
   };
   check("dx", nx, dx);
   check("dy", ny, dy);
@@ -96,13 +96,12 @@ inline HeightMap checked_map(std::size_t nx, std::size_t ny, double dx, double d
 
 // Runs a reader so that it fails with HeightMapFileError only: a model-side InputError or
 // std::invalid_argument escaping a reader is a malformed file all the same, reported with its name.
-template <class Read>
-HeightMap as_file_error(const std::string& source, const Read& read) {
+template <class Read> HeightMap as_file_error(const std::string& source, const Read& read) {
   try {
     return read();
   } catch (const HeightMapFileError&) {
     throw;
-  } catch (const std::invalid_argument& e) {  // InputError derives from it
+  } catch (const std::invalid_argument& e) { // InputError derives from it
     throw HeightMapFileError(source + ": " + e.what());
   } catch (const std::length_error& e) {
     throw HeightMapFileError(source + ": " + e.what());
@@ -133,6 +132,5 @@ inline double unit_factor(const std::string& value, const std::string& key, cons
   if (!f) fail(source, line, "unknown " + key + " '" + value + "' (valid: m, mm, um, nm)");
   return *f;
 }
-
 
 } // namespace friction_law::model::text_io

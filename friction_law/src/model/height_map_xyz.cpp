@@ -60,11 +60,15 @@ struct XyzHeader {
 
 void read_header_entry(XyzHeader& h, const std::string& key, const std::string& value, const std::string& source,
                        std::size_t line) {
-  if (key == "units") h.xy_factor = h.z_factor = unit_factor(value, "units", source, line);
-  else if (key == "xy_units") h.xy_factor = unit_factor(value, "xy_units", source, line);
-  else if (key == "z_units") h.z_factor = unit_factor(value, "z_units", source, line);
+  if (key == "units")
+    h.xy_factor = h.z_factor = unit_factor(value, "units", source, line);
+  else if (key == "xy_units")
+    h.xy_factor = unit_factor(value, "xy_units", source, line);
+  else if (key == "z_units")
+    h.z_factor = unit_factor(value, "z_units", source, line);
   else if (key.rfind("meta.", 0) == 0) {
-    if (!valid_metadata_key(key.substr(5))) fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
+    if (!valid_metadata_key(key.substr(5)))
+      fail(source, line, "metadata key '" + key + "' must match meta.[A-Za-z0-9_.-]+");
     check_metadata_value(value, key, source, line);
     h.metadata[key.substr(5)] = value;
   }
@@ -88,13 +92,16 @@ std::vector<Point> read_points(std::istream& in, const std::string& source, XyzH
     double xyz[3];
     for (int c = 0; c < 3; ++c) {
       const auto v = parse_double(f[static_cast<std::size_t>(c)]);
-      if (!v) fail(source, line_no, std::string("column ") + "xyz"[c] + " '" + f[static_cast<std::size_t>(c)] + "' is not a finite number");
+      if (!v)
+        fail(source, line_no,
+             std::string("column ") + "xyz"[c] + " '" + f[static_cast<std::size_t>(c)] + "' is not a finite number");
       xyz[c] = *v;
     }
     points.push_back({xyz[0] * h.xy_factor, xyz[1] * h.xy_factor, xyz[2] * h.z_factor, line_no});
   }
   if (in.bad()) fail(source, line_no, "read error");
-  if (points.size() < 4) fail(source, line_no, "need at least 4 points (a 2 × 2 grid), found " + std::to_string(points.size()));
+  if (points.size() < 4)
+    fail(source, line_no, "need at least 4 points (a 2 × 2 grid), found " + std::to_string(points.size()));
   return points;
 }
 
@@ -115,11 +122,13 @@ HeightMap read_columns(std::istream& in, const std::string& source) {
                              " grid spanned by the distinct x and y values (needs " +
                              std::to_string(ax.count * ay.count) + ")");
   std::vector<double> z(points.size(), 0.0);
-  std::vector<std::size_t> seen(points.size(), 0);  // line that filled each node, 0 = empty
+  std::vector<std::size_t> seen(points.size(), 0); // line that filled each node, 0 = empty
   for (const auto& p : points) {
     const std::size_t k = grid_index(p.y, ay) * ax.count + grid_index(p.x, ax);
-    if (seen[k]) fail(source, p.line, "duplicate grid point (x, y) = (" + format_number(p.x) + ", " + format_number(p.y) +
-                                          ") m, first given on line " + std::to_string(seen[k]));
+    if (seen[k])
+      fail(source, p.line,
+           "duplicate grid point (x, y) = (" + format_number(p.x) + ", " + format_number(p.y) +
+               ") m, first given on line " + std::to_string(seen[k]));
     seen[k] = p.line;
     z[k] = p.z;
   }

@@ -14,8 +14,7 @@ double layer_shear_stress_at_velocity(const InterfacialLayer& layer, double slip
   validate(layer);
   require_non_negative("s", slip);
   require_positive("v", velocity);
-  return slip * velocity /
-         (layer.thickness * (velocity / layer.shear_modulus + slip / layer.viscosity));  // eq. 4.54
+  return slip * velocity / (layer.thickness * (velocity / layer.shear_modulus + slip / layer.viscosity)); // eq. 4.54
 }
 
 double layer_compliance(const InterfacialLayer& layer, double t) {
@@ -26,7 +25,7 @@ double layer_shear_stress_at_time(const InterfacialLayer& layer, double slip, do
   validate(layer);
   require_non_negative("s", slip);
   require_non_negative("t", t);
-  return slip / layer_compliance(layer, t);  // eq. 4.56
+  return slip / layer_compliance(layer, t); // eq. 4.56
 }
 
 } // namespace friction_law::model

@@ -52,7 +52,8 @@ PowerLawFit fit_local_power_law(const AsperityInputs& summit, double load_lo, do
   const double k = (m * sxy - sx * sy) / (m * sxx - sx * sx);
   const double c = std::exp((sy - k * sx) / m);
   double worst = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(c * std::exp(k * x[i]) / std::exp(y[i]) - 1.0));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    worst = std::max(worst, std::abs(c * std::exp(k * x[i]) / std::exp(y[i]) - 1.0));
   return {{c, k}, worst, static_cast<int>(x.size())};
 }
 

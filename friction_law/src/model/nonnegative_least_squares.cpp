@@ -49,14 +49,15 @@ NnlsResult nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen::Vect
   const Eigen::Index n = a.cols();
   NnlsResult r{Eigen::VectorXd::Zero(n), 0, true};
   std::vector<bool> passive(static_cast<std::size_t>(n), false);
-  const double tol = 10.0 * std::numeric_limits<double>::epsilon() * a.norm() * b.norm() * static_cast<double>(std::max<Eigen::Index>(n, 1));
+  const double tol = 10.0 * std::numeric_limits<double>::epsilon() * a.norm() * b.norm() *
+                     static_cast<double>(std::max<Eigen::Index>(n, 1));
   const std::size_t max_iter = 3 * static_cast<std::size_t>(n) + 3;
   for (;;) {
-    const Eigen::VectorXd w = a.transpose() * (b - a * r.x);  // negative gradient of ½||Ax − b||²
+    const Eigen::VectorXd w = a.transpose() * (b - a * r.x); // negative gradient of ½||Ax − b||²
     Eigen::Index best = -1;
     for (Eigen::Index j = 0; j < n; ++j)
       if (!passive[static_cast<std::size_t>(j)] && w(j) > tol && (best < 0 || w(j) > w(best))) best = j;
-    if (best < 0) return r;  // Kuhn–Tucker conditions hold
+    if (best < 0) return r; // Kuhn–Tucker conditions hold
     if (++r.iterations > max_iter) {
       r.converged = false;
       return r;

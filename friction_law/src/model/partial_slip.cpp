@@ -35,7 +35,7 @@ double displacement_controlled_shear_compliance(const ViscoelasticMaterial& mate
 double stick_radius(double contact_radius, double tangential_load, double limit) {
   require_non_negative("a", contact_radius);
   require_tangential_load(tangential_load, limit);
-  return contact_radius * std::cbrt(std::max(0.0, 1.0 - tangential_load / limit));  // eq. 4.34
+  return contact_radius * std::cbrt(std::max(0.0, 1.0 - tangential_load / limit)); // eq. 4.34
 }
 
 double partial_slip_shear_stress(double r, double contact_radius, double stick_radius, double limit) {
@@ -43,8 +43,8 @@ double partial_slip_shear_stress(double r, double contact_radius, double stick_r
   r = std::abs(r);
   if (r >= a || a <= 0.0) return 0.0;
   const double scale = 3.0 * limit / (2.0 * pi * a * a * a);
-  double tau = scale * std::sqrt(a * a - r * r);                // slip annulus, eq. 4.33
-  if (r < c) tau -= scale * std::sqrt(c * c - r * r);           // stick zone
+  double tau = scale * std::sqrt(a * a - r * r);      // slip annulus, eq. 4.33
+  if (r < c) tau -= scale * std::sqrt(c * c - r * r); // stick zone
   return tau;
 }
 
@@ -52,7 +52,7 @@ double no_slip_shear_stress(double r, double contact_radius, double tangential_l
   const double a = contact_radius;
   r = std::abs(r);
   if (r >= a) return r == a ? INFINITY : 0.0;
-  const double tau0 = tangential_load / (2.0 * pi * a * a);     // eq. 4.29
+  const double tau0 = tangential_load / (2.0 * pi * a * a); // eq. 4.29
   return tau0 / std::sqrt(1.0 - (r / a) * (r / a));
 }
 
@@ -63,21 +63,21 @@ double partial_slip(double r, double contact_radius, double stick_radius, double
   if (r <= c || r > a || a <= 0.0) return 0.0;
   const double q = c / r;
   const double shape = (1.0 - 2.0 / pi * std::asin(q)) * (1.0 - 2.0 * q * q) + 2.0 / pi * q * std::sqrt(1.0 - q * q);
-  return 3.0 * limit * shear_compliance * (2.0 - poisson_ratio) / (32.0 * a) * shape;  // eq. 4.35 / 4.43
+  return 3.0 * limit * shear_compliance * (2.0 - poisson_ratio) / (32.0 * a) * shape; // eq. 4.35 / 4.43
 }
 
-double tangential_displacement(double contact_radius, double tangential_load, double limit,
-                               double shear_compliance, double poisson_ratio) {
+double tangential_displacement(double contact_radius, double tangential_load, double limit, double shear_compliance,
+                               double poisson_ratio) {
   require_positive("a", contact_radius);
   require_tangential_load(tangential_load, limit);
   // 1 − (1 − x)^{2/3} through expm1/log1p keeps precision at small x, the linear branch of eq. 4.30.
   const double shape = -std::expm1(2.0 / 3.0 * std::log1p(-tangential_load / limit));
-  return 3.0 * limit * shear_compliance * (2.0 - poisson_ratio) / (16.0 * contact_radius) * shape;  // eq. 4.36
+  return 3.0 * limit * shear_compliance * (2.0 - poisson_ratio) / (16.0 * contact_radius) * shape; // eq. 4.36
 }
 
 double initial_tangential_compliance(double contact_radius, double shear_compliance, double poisson_ratio) {
   require_positive("a", contact_radius);
-  return shear_compliance * (2.0 - poisson_ratio) / (8.0 * contact_radius);  // eq. 4.30
+  return shear_compliance * (2.0 - poisson_ratio) / (8.0 * contact_radius); // eq. 4.30
 }
 
 } // namespace friction_law::model

@@ -19,7 +19,7 @@ PressureSpots spots_from_pressure(const SpotField& pressure, double compliance, 
     s.contact_area = m.area;
     s.contact_radius = std::sqrt(m.area / std::numbers::pi);
     const double a = s.contact_radius;
-    s.equivalent_radius = 8.0 * a * a * a / (3.0 * s.load * compliance);  // eq. B.3 solved for R
+    s.equivalent_radius = 8.0 * a * a * a / (3.0 * s.load * compliance); // eq. B.3 solved for R
     s.peak_pressure = m.peak;
     require_finite_result("pressure spot radius", s.equivalent_radius);
     out.spots.push_back(s);

@@ -53,7 +53,8 @@ ViscoelasticMaterial PronyFit::material() const {
 }
 
 PronyFit fit_prony_series(const RelaxationCurve& curve, const PronyFitOptions& options) {
-  require_in_range("Prony branches", static_cast<double>(options.branches), 1.0, static_cast<double>(max_kelvin_branches));
+  require_in_range("Prony branches", static_cast<double>(options.branches), 1.0,
+                   static_cast<double>(max_kelvin_branches));
   const Window s = select(curve, options);
   const std::vector<double> tau = relaxation_time_grid(s, options);
   const auto m = static_cast<Eigen::Index>(s.t.size()), n = static_cast<Eigen::Index>(tau.size()) + 1;
@@ -64,11 +65,12 @@ PronyFit fit_prony_series(const RelaxationCurve& curve, const PronyFitOptions& o
   for (Eigen::Index i = 0; i < m; ++i) {
     const double sw = std::sqrt(s.w[static_cast<std::size_t>(i)]);
     a(i, 0) = sw;
-    for (Eigen::Index k = 1; k < n; ++k) a(i, k) = sw * std::exp(-s.t[static_cast<std::size_t>(i)] / tau[static_cast<std::size_t>(k - 1)]);
+    for (Eigen::Index k = 1; k < n; ++k)
+      a(i, k) = sw * std::exp(-s.t[static_cast<std::size_t>(i)] / tau[static_cast<std::size_t>(k - 1)]);
     b(i) = sw * s.y[static_cast<std::size_t>(i)];
   }
   Eigen::VectorXd norms = a.colwise().norm().transpose();
-  for (auto& v : norms) v = v > 0.0 ? v : 1.0;  // a decay that underflowed everywhere: an all-zero column
+  for (auto& v : norms) v = v > 0.0 ? v : 1.0; // a decay that underflowed everywhere: an all-zero column
   const NnlsResult r = nonnegative_least_squares(a * norms.cwiseInverse().asDiagonal(), b);
   if (!r.converged) throw NumericalError("Prony fit: NNLS iteration limit reached");
   const Eigen::VectorXd x = r.x.cwiseQuotient(norms);

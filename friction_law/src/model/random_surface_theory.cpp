@@ -12,7 +12,7 @@ SummitPrediction nayak_summit_prediction(const SpectralMoments& m) {
   require_positive("m2", m.m2);
   require_positive("m4", m.m4);
   const double alpha = m.m0 * m.m4 / (m.m2 * m.m2);
-  constexpr double nayak_constant = 0.8968;  // σ_s² = (1 − 0.8968/α) m0 (Nayak 1971)
+  constexpr double nayak_constant = 0.8968; // σ_s² = (1 − 0.8968/α) m0 (Nayak 1971)
   if (!(alpha > nayak_constant)) throw InputError("alpha", alpha, "> 0.8968 (Nayak's σ_s² would be negative)");
   const double pi = std::numbers::pi;
   SummitPrediction p{};

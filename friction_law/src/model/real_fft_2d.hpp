@@ -18,7 +18,7 @@ public:
 
   std::size_t nx() const noexcept { return nx_; }
   std::size_t ny() const noexcept { return ny_; }
-  std::size_t nx_half() const noexcept { return nx_ / 2 + 1; }  // complex columns kept by r2c
+  std::size_t nx_half() const noexcept { return nx_ / 2 + 1; } // complex columns kept by r2c
 
   std::span<double> real() noexcept { return {real_, nx_ * ny_}; }
   // Half spectrum: spectrum()[j·nx_half() + k], k = 0..nx/2 (x wavenumber), j = 0..ny−1.

@@ -21,9 +21,8 @@ struct Unit {
 };
 // Matched case-insensitively, so "mpa" is read as MPa (milli-pascal makes no sense for rubber).
 constexpr std::array time_units{Unit{"s", 1.0}, Unit{"ms", 1e-3}, Unit{"min", 60.0}, Unit{"h", 3600.0}};
-constexpr std::array modulus_units{Unit{"pa", 1.0},       Unit{"kpa", 1e3},        Unit{"mpa", 1e6},
-                                   Unit{"gpa", 1e9},      Unit{"n/m^2", 1.0},      Unit{"n/mm^2", 1e6},
-                                   Unit{"n/m2", 1.0},     Unit{"n/mm2", 1e6}};
+constexpr std::array modulus_units{Unit{"pa", 1.0},    Unit{"kpa", 1e3},    Unit{"mpa", 1e6},  Unit{"gpa", 1e9},
+                                   Unit{"n/m^2", 1.0}, Unit{"n/mm^2", 1e6}, Unit{"n/m2", 1.0}, Unit{"n/mm2", 1e6}};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -33,7 +32,8 @@ std::string_view trim(std::string_view s) {
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
@@ -56,8 +56,7 @@ std::optional<double> parse_double(std::string_view field) {
   return v;
 }
 
-template <std::size_t N>
-std::optional<double> lookup(const std::array<Unit, N>& units, std::string_view name) {
+template <std::size_t N> std::optional<double> lookup(const std::array<Unit, N>& units, std::string_view name) {
   const std::string key = lower(trim(name));
   for (const auto& u : units)
     if (key == u.name) return u.to_si;
@@ -81,8 +80,9 @@ double header_unit(std::string_view field, const std::array<Unit, N>& units, con
     if (a == std::string_view::npos || field.back() != close) continue;
     const std::string_view name = field.substr(a + 1, field.size() - a - 2);
     if (auto f = lookup(units, name)) return *f;
-    throw DataFileError(file, line, "unknown " + column + " unit '" + std::string(name) + "' in header (accepted: " +
-                                        unit_list(units) + ")");
+    throw DataFileError(file, line,
+                        "unknown " + column + " unit '" + std::string(name) +
+                            "' in header (accepted: " + unit_list(units) + ")");
   }
   if (const auto u = field.rfind('_'); u != std::string_view::npos)
     if (auto f = lookup(units, field.substr(u + 1))) return *f;
@@ -97,7 +97,8 @@ double parse_value(std::string_view field, const char* column, const std::string
   if (field.empty()) throw DataFileError(file, line, std::string("empty ") + column + " field (truncated line?)");
   const auto v = parse_double(field);
   if (!v) throw DataFileError(file, line, std::string(column) + " '" + std::string(field) + "' is not a number");
-  if (!std::isfinite(*v)) throw DataFileError(file, line, std::string(column) + " '" + std::string(field) + "' is not finite");
+  if (!std::isfinite(*v))
+    throw DataFileError(file, line, std::string(column) + " '" + std::string(field) + "' is not finite");
   return *v;
 }
 
@@ -106,10 +107,12 @@ void append_row(RelaxationCurve& curve, std::vector<std::size_t>& lines, const s
   const double t = parse_value(fields[0], "time", file, line) * scale.time;
   const double psi = parse_value(fields[1], "modulus", file, line) * scale.modulus;
   if (t < 0.0) throw DataFileError(file, line, "time " + std::string(fields[0]) + " is negative (expected >= 0)");
-  if (!(psi > 0.0)) throw DataFileError(file, line, "modulus " + std::string(fields[1]) + " is not positive (expected > 0)");
+  if (!(psi > 0.0))
+    throw DataFileError(file, line, "modulus " + std::string(fields[1]) + " is not positive (expected > 0)");
   if (!curve.time.empty() && !(t > curve.time.back()))
-    throw DataFileError(file, line, "time " + std::string(fields[0]) + " is not greater than the time on line " +
-                                        std::to_string(lines.back()) + " (times must increase strictly)");
+    throw DataFileError(file, line,
+                        "time " + std::string(fields[0]) + " is not greater than the time on line " +
+                            std::to_string(lines.back()) + " (times must increase strictly)");
   curve.time.push_back(t);
   curve.modulus.push_back(psi);
   lines.push_back(line);
@@ -131,7 +134,7 @@ DataFileError::DataFileError(std::string file, std::size_t line, const std::stri
 
 RelaxationCurve read_relaxation_csv(std::istream& in, const std::string& source_name) {
   RelaxationCurve curve;
-  std::vector<std::size_t> lines;  // source line of each sample, for the monotonicity message
+  std::vector<std::size_t> lines; // source line of each sample, for the monotonicity message
   Scale scale;
   bool first = true;
   std::string raw;
@@ -141,7 +144,8 @@ RelaxationCurve read_relaxation_csv(std::istream& in, const std::string& source_
     if (text.empty()) continue;
     const auto fields = split_fields(text);
     if (fields.size() != 2)
-      throw DataFileError(source_name, line, "expected 2 columns (time, modulus), found " + std::to_string(fields.size()));
+      throw DataFileError(source_name, line,
+                          "expected 2 columns (time, modulus), found " + std::to_string(fields.size()));
     const bool header = first && !parse_double(fields[0]);
     first = false;
     if (header) {
@@ -167,7 +171,7 @@ void validate_relaxation_curve(const RelaxationCurve& curve) {
     throw InputError("number of modulus samples", static_cast<double>(curve.modulus.size()),
                      "equal to the number of time samples (" + std::to_string(curve.time.size()) + ")");
   for (std::size_t i = 0; i < curve.size(); ++i) {
-    std::string index = std::to_string(i);  // "[i]" built by insert: "[" + std::string&& trips GCC 12's -Wrestrict
+    std::string index = std::to_string(i); // "[i]" built by insert: "[" + std::string&& trips GCC 12's -Wrestrict
     index.insert(index.begin(), '[');
     index.push_back(']');
     require_non_negative("relaxation curve time" + index, curve.time[i]);

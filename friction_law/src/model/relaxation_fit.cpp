@@ -23,7 +23,7 @@ namespace friction_law::model {
 namespace {
 
 constexpr std::size_t n_params = 3;
-constexpr std::size_t min_points = 4;  // three parameters and at least one degree of freedom
+constexpr std::size_t min_points = 4; // three parameters and at least one degree of freedom
 
 // The weighted samples and a residual scale sqrt(Σ w y² / n) (the data's RMS for uniform weights,
 // 1 for relative ones) that makes the scaled residuals O(1), so GSL's gradient tolerance means the
@@ -66,7 +66,7 @@ SlsParameters initial_guess(const Samples& s) {
       r0 += s.w[i] * s.y[i], r1 += s.w[i] * s.y[i] * e;
     }
     const double det = s00 * s11 - s01 * s01;
-    if (!(det > 1e-12 * s00 * s11)) continue;  // exp(−t/τ) indistinguishable from a constant
+    if (!(det > 1e-12 * s00 * s11)) continue; // exp(−t/τ) indistinguishable from a constant
     const double a = (s11 * r0 - s01 * r1) / det, b = (s00 * r1 - s01 * r0) / det;
     // An SLS needs ψ(∞) > 0 and a decay; one below 1e-8 ψ(0) is rounding, not relaxation.
     if (!(a > 0.0 && b > 1e-8 * (a + b))) continue;
@@ -77,8 +77,8 @@ SlsParameters initial_guess(const Samples& s) {
     }
     if (ss < best_ss) {
       best_ss = ss;
-      const double g1 = a + b, g2 = g1 * a / b;  // ψ(0) = g1, ψ(∞) = g1 g2/(g1+g2)
-      best = {g1, g2, tau * (g1 + g2)};          // τ = η1/(g1+g2)
+      const double g1 = a + b, g2 = g1 * a / b; // ψ(0) = g1, ψ(∞) = g1 g2/(g1+g2)
+      best = {g1, g2, tau * (g1 + g2)};         // τ = η1/(g1+g2)
     }
   }
   if (!(best.g1 > 0.0))
@@ -96,7 +96,7 @@ struct ModelValue {
 ModelValue sls_with_gradient(double g1, double g2, double eta, double t) {
   const double sum = g1 + g2, e = std::exp(-t * sum / eta);
   const double psi = g1 * g2 / sum + g1 * g1 * e / sum;
-  const double decay = g1 * g1 * t * e / (sum * eta);  // −∂(g1² e/S)/∂S through the exponent only
+  const double decay = g1 * g1 * t * e / (sum * eta); // −∂(g1² e/S)/∂S through the exponent only
   const double d_g1 = g2 * g2 / (sum * sum) + g1 * (g1 + 2.0 * g2) * e / (sum * sum) - decay;
   const double d_g2 = g1 * g1 * (1.0 - e) / (sum * sum) - decay;
   const double d_eta = g1 * g1 * t * e / (eta * eta);
@@ -126,8 +126,7 @@ int jacobian(const gsl_vector* x, void* data, gsl_matrix* jac) {
   if (!decode(x, g1, g2, eta)) return GSL_EDOM;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const ModelValue m = sls_with_gradient(g1, g2, eta, s.t[i]);
-    for (std::size_t k = 0; k < n_params; ++k)
-      gsl_matrix_set(jac, i, k, std::sqrt(s.w[i]) * m.dpsi_dlog[k] / s.scale);
+    for (std::size_t k = 0; k < n_params; ++k) gsl_matrix_set(jac, i, k, std::sqrt(s.w[i]) * m.dpsi_dlog[k] / s.scale);
   }
   return GSL_SUCCESS;
 }
@@ -153,7 +152,7 @@ std::array<double, n_params> standard_errors(gsl_multifit_nlinear_workspace* w, 
   double chisq = 0.0;
   gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chisq);
   if (gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar.get()) != GSL_SUCCESS) {
-    se.fill(std::numeric_limits<double>::infinity());  // singular Jacobian: parameters not identifiable
+    se.fill(std::numeric_limits<double>::infinity()); // singular Jacobian: parameters not identifiable
     return se;
   }
   const double s2 = chisq / static_cast<double>(n - n_params);
@@ -218,8 +217,8 @@ SlsFit fit_standard_linear_solid(const RelaxationCurve& curve, const RelaxationF
   // convergence test (1e-8) passes at the final point.
   int loose_info = 0;
   fit.converged = status == GSL_SUCCESS ||
-                  (status == GSL_ENOPROG && gsl_multifit_nlinear_test(1e-8, 1e-8, 0.0, &loose_info, w.get()) ==
-                                                GSL_SUCCESS && loose_info != 0);
+                  (status == GSL_ENOPROG &&
+                   gsl_multifit_nlinear_test(1e-8, 1e-8, 0.0, &loose_info, w.get()) == GSL_SUCCESS && loose_info != 0);
   fit.relative_std_error = standard_errors(w.get(), s.size());
   fill_statistics(s, fit);
   return fit;

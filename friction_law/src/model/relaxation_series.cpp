@@ -45,13 +45,14 @@ ViscoelasticMaterial material_from_relaxation_series(double relaxed_modulus, std
             [](const MaxwellBranch& a, const MaxwellBranch& b) { return a.relaxation_time > b.relaxation_time; });
   for (std::size_t k = 1; k < n; ++k)
     if (!(m[k].relaxation_time < m[k - 1].relaxation_time))
-      throw InputError("Maxwell branch relaxation time rho_k", m[k].relaxation_time, "distinct from the other branches");
+      throw InputError("Maxwell branch relaxation time rho_k", m[k].relaxation_time,
+                       "distinct from the other branches");
   auto h = [&](double x) {
     double v = relaxed_modulus;
     for (std::size_t k = 0; k < n; ++k) v -= m[k].modulus * x * m[k].relaxation_time / (1.0 - x * m[k].relaxation_time);
     return v;
   };
-  auto slope = [&](double x) {  // |h'(x)|
+  auto slope = [&](double x) { // |h'(x)|
     double v = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const double d = 1.0 - x * m[k].relaxation_time;

@@ -34,17 +34,17 @@ StatisticalNormalContact statistical_contact_at_separation(const StatisticalSurf
   const double phi = material.creep_compliance(t);
   double count = 0.0, area = 0.0, load = 0.0;
   for (const auto& node : s.heights.nodes_above(separation)) {
-    count += node.weight;                                                       // eq. 5.1
-    area += node.weight * std::numbers::pi * s.summit_radius * node.indentation;  // eq. 5.3
-    load += node.weight * summit_load(s.summit_radius, node.indentation, phi);     // eq. 5.4
+    count += node.weight;                                                        // eq. 5.1
+    area += node.weight * std::numbers::pi * s.summit_radius * node.indentation; // eq. 5.3
+    load += node.weight * summit_load(s.summit_radius, node.indentation, phi);   // eq. 5.4
   }
   const double per_area = s.nominal_area * s.summit_density;
   return {separation, per_area * count, per_area * area, per_area * load, s.summit_density * area};
 }
 
 StatisticalNormalContact statistical_contact_under_load(const StatisticalSurface& s,
-                                                        const ViscoelasticMaterial& material, double t,
-                                                        double load, double relative_tolerance) {
+                                                        const ViscoelasticMaterial& material, double t, double load,
+                                                        double relative_tolerance) {
   validate(s);
   require_positive("F_nt", load);
   const double top = s.heights.highest(), sigma = s.heights.standard_deviation();
@@ -57,8 +57,7 @@ StatisticalNormalContact statistical_contact_under_load(const StatisticalSurface
   double f_lo = log_load_error(lo), f_hi = log_load_error(hi);
   for (int k = 0; k < 200 && f_lo >= 0.0; ++k) f_lo = log_load_error(lo -= 5.0);
   for (int k = 0; k < 200 && f_hi < 0.0; ++k) f_hi = log_load_error(hi += 1.0);
-  if (f_lo >= 0.0 || f_hi < 0.0)
-    throw NumericalError("no separation found for F_nt = " + std::to_string(load) + " N");
+  if (f_lo >= 0.0 || f_hi < 0.0) throw NumericalError("no separation found for F_nt = " + std::to_string(load) + " N");
   const RootResult root = find_bracketed_root(log_load_error, lo, hi, f_lo, f_hi, 1e-14, relative_tolerance, 400);
   return statistical_contact_at_separation(s, material, t, top - std::exp(root.x));
 }

@@ -10,10 +10,10 @@ namespace {
 
 // One class of summits at the same indentation: its load, local friction and own limiting displacement.
 struct SummitClass {
-  double weight;      // expected number of summits (A_n η × probability)
-  double height;      // z [m] from the mean summit height
-  double sliding_force;  // μ_l F_n [N] per summit
-  double limit;       // D = (2 − ν) d μ_l [m]
+  double weight;        // expected number of summits (A_n η × probability)
+  double height;        // z [m] from the mean summit height
+  double sliding_force; // μ_l F_n [N] per summit
+  double limit;         // D = (2 − ν) d μ_l [m]
 };
 
 std::vector<SummitClass> summit_classes(const StatisticalFrictionInputs& in, double separation) {
@@ -24,7 +24,7 @@ std::vector<SummitClass> summit_classes(const StatisticalFrictionInputs& in, dou
     const double fn = summit_load(in.surface.summit_radius, node.indentation, phi);
     const double mu = in.local_friction.coefficient(fn);
     classes.push_back({count * node.weight, separation + node.indentation, mu * fn,
-                       (2.0 - in.poisson_ratio) * node.indentation * mu});  // eq. 5.7–5.9
+                       (2.0 - in.poisson_ratio) * node.indentation * mu}); // eq. 5.7–5.9
   }
   return classes;
 }
@@ -33,9 +33,9 @@ TangentialLoadPoint tangential_load(const std::vector<SummitClass>& classes, dou
   TangentialLoadPoint p{delta, 0.0, 0.0, INFINITY};
   for (const auto& c : classes) {
     if (c.limit <= delta) {
-      p.slip_force += c.weight * c.sliding_force;  // eq. 5.12
+      p.slip_force += c.weight * c.sliding_force; // eq. 5.12
     } else {
-      p.stick_force += c.weight * c.sliding_force * -std::expm1(1.5 * std::log1p(-delta / c.limit));  // eq. 5.11
+      p.stick_force += c.weight * c.sliding_force * -std::expm1(1.5 * std::log1p(-delta / c.limit)); // eq. 5.11
       p.critical_height = std::min(p.critical_height, c.height);
     }
   }
@@ -69,7 +69,8 @@ SummitLoadRange friction_carrying_summit_loads(const StatisticalFrictionInputs& 
 
 PowerLawFit fit_local_power_law(const StatisticalFrictionInputs& in, int n) {
   const SummitLoadRange range = friction_carrying_summit_loads(in);
-  return fit_local_power_law(*in.local_friction.summit(), range.lowest, std::max(range.highest, 1.0001 * range.lowest), n);
+  return fit_local_power_law(*in.local_friction.summit(), range.lowest, std::max(range.highest, 1.0001 * range.lowest),
+                             n);
 }
 
 StatisticalFriction solve_statistical_friction(const StatisticalFrictionInputs& in, int curve_points) {
@@ -81,7 +82,7 @@ StatisticalFriction solve_statistical_friction(const StatisticalFrictionInputs& 
   const auto classes = summit_classes(in, r.contact.separation);
   r.summit_nodes = static_cast<int>(classes.size());
   for (const auto& c : classes) {
-    r.static_friction_force += c.weight * c.sliding_force;  // eq. 5.13: every summit slides
+    r.static_friction_force += c.weight * c.sliding_force; // eq. 5.13: every summit slides
     r.limiting_displacement = std::max(r.limiting_displacement, c.limit);
   }
   r.static_friction_coefficient = r.static_friction_force / in.total_load;

@@ -79,7 +79,8 @@ std::vector<SummitNode> SummitHeights::nodes_above(double separation, int panels
       gsl_integration_glfixed_point(-1.0, 1.0, static_cast<std::size_t>(k), &x, &wk, &gl);
       const double u = centre + 0.5 * panel * x;
       const double z = separation + u * u;
-      const double density = std::exp(-0.5 * (z / sigma_) * (z / sigma_)) / (sigma_ * std::sqrt(2.0 * std::numbers::pi));
+      const double density =
+          std::exp(-0.5 * (z / sigma_) * (z / sigma_)) / (sigma_ * std::sqrt(2.0 * std::numbers::pi));
       nodes.push_back({u * u, 0.5 * panel * wk * 2.0 * u * density});
     }
   }

@@ -94,7 +94,7 @@ HeightHistogram height_histogram(const HeightMap& map, std::size_t bins) {
   HeightHistogram h{lower, width, std::vector<std::size_t>(bins, 0)};
   for (double z : map.heights()) {
     const auto k = static_cast<std::size_t>((z - mean - lower) / width);
-    ++h.counts[std::min(k, bins - 1)];  // the maximum falls on the upper edge of the last bin
+    ++h.counts[std::min(k, bins - 1)]; // the maximum falls on the upper edge of the last bin
   }
   return h;
 }
@@ -127,13 +127,13 @@ SummitStatistics summit_statistics(const HeightMap& map, const std::vector<Summi
   SummitStatistics st{};
   st.count = summits.size();
   st.area = area;
-  st.density = static_cast<double>(summits.size()) / area;   // eq. 3.23
+  st.density = static_cast<double>(summits.size()) / area; // eq. 3.23
   st.mean_curvature = k.mean;
   st.radius = require_finite_result("summit radius", 1.0 / k.mean);
   st.mean_height = h.mean;
-  st.sigma = std::sqrt(h.c2);                                  // eq. 3.22
-  st.skewness = h.c2 > 0.0 ? h.c3 / (h.c2 * st.sigma) : 0.0;   // eq. 3.24
-  st.kurtosis = h.c2 > 0.0 ? h.c4 / (h.c2 * h.c2) : 0.0;       // eq. 3.25
+  st.sigma = std::sqrt(h.c2);                                // eq. 3.22
+  st.skewness = h.c2 > 0.0 ? h.c3 / (h.c2 * st.sigma) : 0.0; // eq. 3.24
+  st.kurtosis = h.c2 > 0.0 ? h.c4 / (h.c2 * h.c2) : 0.0;     // eq. 3.25
   return st;
 }
 
@@ -188,8 +188,8 @@ std::optional<double> correlation_length(const HeightMap& map, Direction directi
 }
 
 SurfaceAnalysis analyze_surface(const HeightMap& map) {
-  return {height_statistics(map), summit_statistics(map), spectral_moments(map),
-          correlation_length(map, Direction::x), correlation_length(map, Direction::y)};
+  return {height_statistics(map), summit_statistics(map), spectral_moments(map), correlation_length(map, Direction::x),
+          correlation_length(map, Direction::y)};
 }
 
 } // namespace friction_law::model

@@ -2,8 +2,8 @@
 // Chibowski's hysteresis approach (eq. 3.18).
 #include "friction_law/model/surface_energy.hpp"
 
-#include "friction_law/model/root_finding.hpp"
 #include "friction_law/model/input_error.hpp"
+#include "friction_law/model/root_finding.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,8 +95,8 @@ double chibowski_receding_angle(double gamma_solid, double gamma_liquid, double 
   require_positive("gamma_L [J/m^2]", gamma_liquid);
   require_in_range("theta_advancing [rad]", theta_advancing, 0.0, pi);
   const double a = 1.0 + std::cos(theta_advancing);
-  const double lo = gamma_liquid * a * a / (a + 2.0);  // θ_r = 0
-  const double hi = gamma_liquid * a / 2.0;             // θ_r = θ_a
+  const double lo = gamma_liquid * a * a / (a + 2.0); // θ_r = 0
+  const double hi = gamma_liquid * a / 2.0;           // θ_r = θ_a
   // Relative slack for rounding at the two ends of the interval.
   if (!(std::isfinite(gamma_solid) && gamma_solid > 0.0 && gamma_solid >= lo * (1.0 - 1e-12) &&
         gamma_solid <= hi * (1.0 + 1e-12)))

@@ -64,7 +64,7 @@ ComponentSolution solve_surface_energy_components(const std::array<ContactAngleM
     const auto& m = measurements[static_cast<std::size_t>(i)];
     validate(m);
     a.row(i) = coefficients(m.liquid);
-    b[i] = 0.5 * work_of_adhesion_young_dupre(m.liquid.gamma, m.theta);  // left side of eq. 3.17 / 2
+    b[i] = 0.5 * work_of_adhesion_young_dupre(m.liquid.gamma, m.theta); // left side of eq. 3.17 / 2
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d s = svd.singularValues();
@@ -82,8 +82,8 @@ ComponentSolution solve_surface_energy_components(const std::array<ContactAngleM
   out.gamma_s = require_finite_result("gamma_S (components)", out.components.total());
   const auto& ms = measurements;
   if (!is_recommended_triad(ms[0].liquid.name, ms[1].liquid.name, ms[2].liquid.name))
-    out.warnings.push_back("liquids " + std::string(ms[0].liquid.name) + ", " + std::string(ms[1].liquid.name) +
-                           ", " + std::string(ms[2].liquid.name) +
+    out.warnings.push_back("liquids " + std::string(ms[0].liquid.name) + ", " + std::string(ms[1].liquid.name) + ", " +
+                           std::string(ms[2].liquid.name) +
                            " are not one of Table 3.2's good triads (D-W-F, D-W-G, D-W-EG, B-W-F, B-W-G, B-W-EG)");
   if (out.condition_number > ill_conditioned_threshold) {
     std::ostringstream msg;
@@ -101,10 +101,11 @@ double components_contact_angle(const SurfaceEnergyComponents& solid, const Liqu
   require_non_negative("solid gamma_plus [J/m^2]", solid.gamma_plus);
   require_non_negative("solid gamma_minus [J/m^2]", solid.gamma_minus);
   // Eq. 3.17 read forwards: W = 2[√(γS^LW γL^LW) + √(γS^− γL^+) + √(γS^+ γL^−)] = γL (1 + cos θ).
-  const double w = 2.0 * (std::sqrt(solid.gamma_lw * liquid.gamma_lw) + std::sqrt(solid.gamma_minus * liquid.gamma_plus) +
-                          std::sqrt(solid.gamma_plus * liquid.gamma_minus));
+  const double w =
+      2.0 * (std::sqrt(solid.gamma_lw * liquid.gamma_lw) + std::sqrt(solid.gamma_minus * liquid.gamma_plus) +
+             std::sqrt(solid.gamma_plus * liquid.gamma_minus));
   const double cosine = w / liquid.gamma - 1.0;
-  constexpr double slack = 1e-12;  // rounding at θ = 0 or π
+  constexpr double slack = 1e-12; // rounding at θ = 0 or π
   if (!(cosine >= -1.0 - slack && cosine <= 1.0 + slack))
     throw InputError("cos(theta) of " + std::string(liquid.name) + " on the solid", cosine,
                      "[-1, 1] (above 1 the liquid spreads completely)");

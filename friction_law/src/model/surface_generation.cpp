@@ -15,7 +15,7 @@
 namespace friction_law::model {
 namespace {
 
-constexpr std::size_t max_points = std::size_t{1} << 26;  // 512 MiB of doubles at most
+constexpr std::size_t max_points = std::size_t{1} << 26; // 512 MiB of doubles at most
 
 void check_grid(std::size_t nx, std::size_t ny, double dx, double dy) {
   require_in_range("nx", static_cast<double>(nx), 2, 16384);
@@ -51,7 +51,8 @@ std::vector<double> filtered_heights(detail::RealFft2d& fft, const std::vector<d
     sum2 += v * v;
   }
   const double rms = std::sqrt(sum2 / static_cast<double>(z.size()));
-  if (!(rms > 0.0) || !std::isfinite(rms)) throw NumericalError("surface generation: filtered noise has zero or non-finite RMS");
+  if (!(rms > 0.0) || !std::isfinite(rms))
+    throw NumericalError("surface generation: filtered noise has zero or non-finite RMS");
   for (double& v : z) v *= rq / rms;
   return z;
 }
@@ -70,7 +71,7 @@ std::vector<double> exponential_filter(const ExponentialSurfaceSpec& s) {
   // The ACF is real and even, so S is real; its tiny imaginary part and any negative round-off
   // (the periodised, sampled exponential is not exactly positive definite) are dropped.
   for (std::size_t k = 0; k < filter.size(); ++k) filter[k] = std::sqrt(std::max(acf.spectrum()[k].real(), 0.0));
-  filter[0] = 0.0;  // zero mean
+  filter[0] = 0.0; // zero mean
   return filter;
 }
 

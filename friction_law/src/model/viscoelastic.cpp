@@ -12,13 +12,11 @@ ViscoelasticMaterial ViscoelasticMaterial::standard_linear_solid(double g1, doub
   require_positive("g1", g1);
   require_positive("g2", g2);
   require_positive("eta1", eta1);
-  const KelvinBranch branch{1.0 / g2, eta1 / g2};  // retardation time T2 = η/g2 (eq. 4.14)
+  const KelvinBranch branch{1.0 / g2, eta1 / g2}; // retardation time T2 = η/g2 (eq. 4.14)
   return prony(1.0 / g1, std::span<const KelvinBranch>(&branch, 1));
 }
 
-ViscoelasticMaterial ViscoelasticMaterial::elastic(double g1) {
-  return prony(1.0 / g1, {});
-}
+ViscoelasticMaterial ViscoelasticMaterial::elastic(double g1) { return prony(1.0 / g1, {}); }
 
 ViscoelasticMaterial ViscoelasticMaterial::prony(double instantaneous_compliance,
                                                  std::span<const KelvinBranch> branches) {
@@ -42,8 +40,7 @@ ViscoelasticMaterial ViscoelasticMaterial::prony(double instantaneous_compliance
 
 double ViscoelasticMaterial::creep_compliance(double t) const {
   double phi = j0_;
-  for (std::size_t i = 0; i < n_; ++i)
-    phi += kelvin_[i].compliance * -std::expm1(-t / kelvin_[i].retardation_time);
+  for (std::size_t i = 0; i < n_; ++i) phi += kelvin_[i].compliance * -std::expm1(-t / kelvin_[i].retardation_time);
   return phi;
 }
 
@@ -88,7 +85,7 @@ void ViscoelasticMaterial::compute_relaxation_series() {
   for (std::size_t k = 0; k < n_; ++k) {
     double lo = 1.0 / kelvin_[k].retardation_time;
     double hi = (k + 1 < n_) ? 1.0 / kelvin_[k + 1].retardation_time : 0.0;
-    if (k + 1 == n_) {  // last interval is unbounded: expand until f(hi) > 0
+    if (k + 1 == n_) { // last interval is unbounded: expand until f(hi) > 0
       hi = 2.0 * lo;
       while (f(hi) <= 0.0) hi *= 2.0;
     }

@@ -29,15 +29,15 @@ ViscoelasticContact viscoelastic_contact_under_load(double radius, const NormalL
   require_non_negative("ramp time", load.ramp_time);
   require_non_negative("t", t);
   const double phi = effective_compliance(material, load.ramp_time, t);
-  const double a = std::cbrt(3.0 * radius * load.normal_load * phi / 8.0);  // eq. B.3 / 4.39
-  const double p0 = 4.0 * a / (pi * radius * phi);                          // eq. B.4 at r = 0
+  const double a = std::cbrt(3.0 * radius * load.normal_load * phi / 8.0); // eq. B.3 / 4.39
+  const double p0 = 4.0 * a / (pi * radius * phi);                         // eq. B.4 at r = 0
   return {a, load.normal_load, p0, a * a / radius};
 }
 
 double viscoelastic_pressure(const ViscoelasticContact& contact, double r) {
   const double a = contact.contact_radius;
   if (std::abs(r) >= a) return 0.0;
-  return contact.peak_pressure * std::sqrt(1.0 - (r / a) * (r / a));  // eq. B.4
+  return contact.peak_pressure * std::sqrt(1.0 - (r / a) * (r / a)); // eq. B.4
 }
 
 ViscoelasticContact viscoelastic_contact_under_displacement(double radius, double approach,
@@ -45,10 +45,10 @@ ViscoelasticContact viscoelastic_contact_under_displacement(double radius, doubl
   require_positive("R", radius);
   require_non_negative("delta_n", approach);
   require_non_negative("t", t);
-  const double a = std::sqrt(radius * approach);                 // eq. B.6
+  const double a = std::sqrt(radius * approach); // eq. B.6
   const double psi = material.relaxation_modulus(t);
-  const double load = 8.0 / (3.0 * radius) * psi * a * a * a;    // eq. B.8
-  const double p0 = 4.0 / (pi * radius) * psi * a;               // eq. B.7 at r = 0
+  const double load = 8.0 / (3.0 * radius) * psi * a * a * a; // eq. B.8
+  const double p0 = 4.0 / (pi * radius) * psi * a;            // eq. B.7 at r = 0
   return {a, load, p0, approach};
 }
 

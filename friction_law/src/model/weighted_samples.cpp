@@ -11,7 +11,8 @@ WeightedSamples select_samples(const RelaxationCurve& curve, double t_max, FitWe
   if (!weights.empty() && weights.size() != curve.size())
     throw InputError("number of fit weights", static_cast<double>(weights.size()),
                      "0 or the number of samples (" + std::to_string(curve.size()) + ")");
-  for (std::size_t i = 0; i < weights.size(); ++i) require_non_negative("fit weight[" + std::to_string(i) + "]", weights[i]);
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    require_non_negative("fit weight[" + std::to_string(i) + "]", weights[i]);
   WeightedSamples s;
   for (std::size_t i = 0; i < curve.size() && curve.time[i] <= t_max; ++i) {
     double w = weights.empty() ? 1.0 : weights[i];

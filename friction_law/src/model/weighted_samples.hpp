@@ -23,9 +23,9 @@ WeightedSamples select_samples(const RelaxationCurve& curve, double t_max, FitWe
                                const std::vector<double>& weights, std::size_t min_points, const std::string& why);
 
 struct FitQuality {
-  double rms_residual = 0.0;  // sqrt(Σ w r² / Σ w) [Pa]
-  double relative_rms = 0.0;  // rms_residual / (Σ w y / Σ w)
-  double r_squared = 0.0;     // 1 − SS_res/SS_tot, both weighted
+  double rms_residual = 0.0; // sqrt(Σ w r² / Σ w) [Pa]
+  double relative_rms = 0.0; // rms_residual / (Σ w y / Σ w)
+  double r_squared = 0.0;    // 1 − SS_res/SS_tot, both weighted
 };
 
 template <class Model> FitQuality fit_quality(const WeightedSamples& s, Model psi) {

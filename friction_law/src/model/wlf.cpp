@@ -29,7 +29,8 @@ double wlf_log10_shift(double temperature, double reference_temperature, const W
   // material relaxing faster as it cools, so that side is refused rather than flagged.
   const double pole = reference_temperature - c.c2;
   if (!(c.c2 + dt > 0.0))
-    throw InputError("WLF temperature T [K]", temperature, "> Tr - C2 = " + format_number(pole) + " K (pole of eq. 3.2)");
+    throw InputError("WLF temperature T [K]", temperature,
+                     "> Tr - C2 = " + format_number(pole) + " K (pole of eq. 3.2)");
   return require_finite_result("log10 a_T (eq. 3.2)", -c.c1 * dt / (c.c2 + dt));
 }
 

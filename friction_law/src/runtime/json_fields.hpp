@@ -19,9 +19,9 @@ std::string join(const std::string& path, std::string_view key);
 // The object at `path`; every key must be one of `allowed`.
 const Json& object(const Json& j, const std::string& path, std::initializer_list<std::string_view> allowed);
 bool has(const Json& obj, std::string_view key);
-const Json& member(const Json& obj, const std::string& path, std::string_view key);  // required
-double number(const Json& j, const std::string& path);                                // finite
+const Json& member(const Json& obj, const std::string& path, std::string_view key); // required
+double number(const Json& j, const std::string& path);                              // finite
 std::string text(const Json& j, const std::string& path);
-std::vector<double> numbers(const Json& j, const std::string& path);                  // array of finite
+std::vector<double> numbers(const Json& j, const std::string& path); // array of finite
 
 } // namespace friction_law::runtime::json_fields

@@ -15,7 +15,8 @@ void check_interval(const Interval& r, const std::string& field) {
   if (!(std::isfinite(r.min) && r.min > 0.0))
     throw LawError(field + ".min", "field '" + field + ".min' must be a finite number > 0" + got(r.min));
   if (!(std::isfinite(r.max) && r.max >= r.min))
-    throw LawError(field + ".max", "field '" + field + ".max' must be a finite number >= " + field + ".min" + got(r.max));
+    throw LawError(field + ".max",
+                   "field '" + field + ".max' must be a finite number >= " + field + ".min" + got(r.max));
 }
 
 // A table claims nothing beyond its nodes: its box must lie inside the grid on every axis that
@@ -24,10 +25,12 @@ void check_box_in_grid(const Interval& r, const std::vector<double>& nodes, cons
   if (nodes.size() < 2) return;
   if (r.min < nodes.front())
     throw LawError("box." + axis + ".min", "field 'box." + axis + ".min' must be >= grid." + axis +
-                                               "[0] = " + number_text(nodes.front()) + " (the box lies inside the grid)" + got(r.min));
+                                               "[0] = " + number_text(nodes.front()) +
+                                               " (the box lies inside the grid)" + got(r.min));
   if (r.max > nodes.back())
-    throw LawError("box." + axis + ".max", "field 'box." + axis + ".max' must be <= the last node of grid." + axis + " = " +
-                                               number_text(nodes.back()) + " (the box lies inside the grid)" + got(r.max));
+    throw LawError("box." + axis + ".max", "field 'box." + axis + ".max' must be <= the last node of grid." + axis +
+                                               " = " + number_text(nodes.back()) + " (the box lies inside the grid)" +
+                                               got(r.max));
 }
 
 bool defines_delta(const Law::Form& form) {
@@ -111,7 +114,7 @@ inline Law::Target Law::target(double p_n, double R_a, double E, OutOfRangePolic
   if (policy == OutOfRangePolicy::error) return {p_n, R_a, E, Status::out_of_range, false};
   if (policy == OutOfRangePolicy::clamp)
     return {box.p_n.clamp(p_n), box.R_a.clamp(R_a), box.E.clamp(E), Status::clamped, false};
-  return {std::max(p_n, p_reg_), R_a, E, Status::extrapolated, false};  // below p_r: mu_s, delta_l frozen
+  return {std::max(p_n, p_reg_), R_a, E, Status::extrapolated, false}; // below p_r: mu_s, delta_l frozen
 }
 
 // Writes every field of out in place: building the result in a temporary made GCC store the two
@@ -128,10 +131,10 @@ void Law::evaluate_with(double p_n, double R_a, double E, OutOfRangePolicy polic
   if (x.p_n == p_n) {
     out.tau_s = v.tau_s;
     out.dmu_dp = v.dmu_dp;
-    out.dtau_dp = v.mu_s + p_n * v.dmu_dp;  // d(mu p)/dp
+    out.dtau_dp = v.mu_s + p_n * v.dmu_dp; // d(mu p)/dp
     out.ddelta_dp = v.ddelta_dp;
   } else {
-    out.tau_s = v.mu_s * p_n;  // p_n was moved: mu_s and delta_l are constants in p_n here
+    out.tau_s = v.mu_s * p_n; // p_n was moved: mu_s and delta_l are constants in p_n here
     out.dtau_dp = v.mu_s;
     out.dmu_dp = 0.0;
     out.ddelta_dp = 0.0;
@@ -147,7 +150,7 @@ void Law::evaluate_into(double p_n, double R_a, double E, OutOfRangePolicy polic
 
 Evaluation Law::evaluate(double p_n, double R_a, double E, OutOfRangePolicy policy,
                          EvaluationCounters* counters) const noexcept {
-  Evaluation e;  // NRVO: evaluate_into writes straight into the caller's result
+  Evaluation e; // NRVO: evaluate_into writes straight into the caller's result
   evaluate_into(p_n, R_a, E, policy, e);
   if (counters) counters->record(e.status);
   return e;

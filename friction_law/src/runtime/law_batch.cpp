@@ -24,13 +24,12 @@ namespace {
 
 constexpr std::size_t block = batch_block_size;
 constexpr double big = std::numeric_limits<double>::max();
-template <class T>
-using Lanes = BatchBlock::Lanes<T>;
+template <class T> using Lanes = BatchBlock::Lanes<T>;
 
 // Where and how each point is evaluated (Law::target, per point). Status and in_range are held as
 // doubles (the Status value, 0 or 1) so that every loop works on one element width.
 struct Targets {
-  Lanes<double> p;  // pressure the form is evaluated at
+  Lanes<double> p; // pressure the form is evaluated at
   Lanes<double> status;
   Lanes<double> in_range;
 };
@@ -61,11 +60,11 @@ inline double clamp_into(double x, const Interval& i) noexcept { return std::min
 inline bool in(double x, const Interval& i) noexcept { return (x >= i.min) & (x <= i.max); }
 
 // Law::target for the pressures, given whether the block's R_a and E lie in the box and are valid.
-FRICTION_LAW_CLONES void target_pressures(const double* __restrict p_n, std::size_t n, const Rule& rule,
-                                          bool re_in_box, bool re_valid, Targets& __restrict t) noexcept {
+FRICTION_LAW_CLONES void target_pressures(const double* __restrict p_n, std::size_t n, const Rule& rule, bool re_in_box,
+                                          bool re_valid, Targets& __restrict t) noexcept {
   const double lo = rule.box.p_n.min, hi = rule.box.p_n.max;
   const double valid_status = re_valid ? rule.outside : code(Status::invalid_input);
-  const double inside_status = re_in_box ? code(Status::ok) : valid_status;  // p_n in the box is valid
+  const double inside_status = re_in_box ? code(Status::ok) : valid_status; // p_n in the box is valid
   const double re_inside = re_in_box ? 1.0 : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double p = p_n[i];
@@ -127,8 +126,8 @@ FRICTION_LAW_CLONES void coulomb_values(const CoulombLaw& f, std::size_t n, cons
 }
 
 // PowerLaw::at_surface with the surface terms in f: one log and one or two exp per point.
-FRICTION_LAW_CLONES void power_law_values(const PowerLaw::PressureForm& f, std::size_t n,
-                                          const Targets& __restrict t, BatchBlock& __restrict v) noexcept {
+FRICTION_LAW_CLONES void power_law_values(const PowerLaw::PressureForm& f, std::size_t n, const Targets& __restrict t,
+                                          BatchBlock& __restrict v) noexcept {
   const PowerLaw::Exponential ta = f.tau, de = f.delta;
   const bool has_delta = de.y_ref > 0.0;
   for (std::size_t i = 0; i < n; ++i) {

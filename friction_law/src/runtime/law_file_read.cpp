@@ -34,7 +34,8 @@ void check_schema(const Json& doc) {
     fail("schema", "must be \"" + std::string(schema_name) + "\"");
   const Json& v = member(doc, "", "version");
   if (!v.is_number_integer() || v.get<long long>() != schema_version)
-    fail("version", "must be " + std::to_string(schema_version) + " (the version this runtime reads; got " + v.dump() + ")");
+    fail("version",
+         "must be " + std::to_string(schema_version) + " (the version this runtime reads; got " + v.dump() + ")");
 }
 
 // Free-form objects (fit statistics, provenance) are kept as compact JSON text.
@@ -69,8 +70,9 @@ PowerLawTerm read_term(const Json& doc, const std::string& key) {
 }
 
 Law::Form read_form(const Json& doc, const std::string& kind) {
-  const auto common = {"schema", "version", "name", "description", "kind", "box", "out_of_range", "p_n_regularisation",
-                       "fit", "provenance"};
+  const auto common = {"schema", "version",   "name",         "description",
+                       "kind",   "box",       "out_of_range", "p_n_regularisation",
+                       "fit",    "provenance"};
   const auto allow = [&](std::initializer_list<std::string_view> extra) {
     for (const auto& [key, value] : doc.items()) {
       bool known = false;
@@ -106,7 +108,7 @@ Law read_law(const Json& doc) {
   if (!doc.is_object()) throw LawError("", "the document must be a JSON object");
   check_schema(doc);
   const std::string kind = text(member(doc, "", "kind"), "kind");
-  Law::Form form = read_form(doc, kind);  // first, so that an unknown kind is reported before the rest
+  Law::Form form = read_form(doc, kind); // first, so that an unknown kind is reported before the rest
   return Law(read_header(doc), std::move(form));
 }
 

@@ -42,7 +42,8 @@ std::string Law::to_json() const {
   if (!header_.name.empty()) doc["name"] = header_.name;
   if (!header_.description.empty()) doc["description"] = header_.description;
   doc["kind"] = std::string(kind_name(kind()));
-  doc["box"] = Json{{"p_n", interval_json(header_.box.p_n)}, {"R_a", interval_json(header_.box.R_a)},
+  doc["box"] = Json{{"p_n", interval_json(header_.box.p_n)},
+                    {"R_a", interval_json(header_.box.R_a)},
                     {"E", interval_json(header_.box.E)}};
   doc["out_of_range"] = std::string(policy_name(header_.out_of_range));
   if (header_.p_n_regularisation) doc["p_n_regularisation"] = *header_.p_n_regularisation;

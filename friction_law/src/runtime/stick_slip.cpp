@@ -14,11 +14,11 @@ using Vec = std::array<double, 2>;
 
 // The spring at pressure p: stiffness, slip threshold and traction limit, with their p-derivatives.
 struct Spring {
-  double k;            // k_t = tau_s/delta [Pa/m]
-  double dk_dp;        // d k_t/d p [1/m]
-  double slip_limit;   // stretch at which the spring slides: r * delta [m], > 0
-  double tau_lim;      // r * tau_s [Pa]
-  double dtau_lim_dp;  // r * d tau_s/d p [-]
+  double k;           // k_t = tau_s/delta [Pa/m]
+  double dk_dp;       // d k_t/d p [1/m]
+  double slip_limit;  // stretch at which the spring slides: r * delta [m], > 0
+  double tau_lim;     // r * tau_s [Pa]
+  double dtau_lim_dp; // r * d tau_s/d p [-]
 };
 
 bool finite(double x) noexcept { return std::isfinite(x); }
@@ -111,7 +111,7 @@ void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start,
 void slip_result(int n, const Spring& sp, const Vec& u, double u_len, const SlipState& start,
                  StickSlipResult& r) noexcept {
   r = StickSlipResult{};
-  const double slip = u_len - sp.slip_limit;  // > 0 on this branch
+  const double slip = u_len - sp.slip_limit; // > 0 on this branch
   const double scale = sp.tau_lim / u_len;
   Vec dir{};
   for (int i = 0; i < n; ++i) dir[i] = u[i] / u_len;
@@ -132,8 +132,7 @@ void slip_result(int n, const Spring& sp, const Vec& u, double u_len, const Slip
 
 bool all_finite(const StickSlipResult& r) noexcept {
   double sum = r.dissipation_increment + r.state.accumulated_slip + r.state.dissipation;
-  for (int i = 0; i < 2; ++i)
-    sum += r.traction[i] + r.dtau_dp[i] + r.plastic_slip[i] + r.state.elastic_slip[i];
+  for (int i = 0; i < 2; ++i) sum += r.traction[i] + r.dtau_dp[i] + r.plastic_slip[i] + r.state.elastic_slip[i];
   for (double d : r.dtau_dgamma) sum += d;
   // A sum of finite values can overflow only to inf, which is reported too: that result is unusable.
   return finite(sum);
@@ -164,7 +163,7 @@ UpdateStatus update_stick_slip(int n, const StickSlipInput& in, const SlipState&
                                const StickSlipSettings& settings) noexcept {
   if ((n != 1 && n != 2) || !valid_settings(settings) || !valid_state(n, start) || !valid_input(n, in))
     return UpdateStatus::invalid_input;
-  StickSlipResult r;  // built aside so that a failure leaves `out` untouched
+  StickSlipResult r; // built aside so that a failure leaves `out` untouched
   if (is_open(in)) {
     open_result(start, r);
   } else {

@@ -17,7 +17,8 @@ void check_axis(const std::vector<double>& nodes, const std::string& field) {
   if (nodes.empty()) throw LawError(field, "field '" + field + "' must hold at least one node");
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!(std::isfinite(nodes[i]) && nodes[i] > 0.0))
-      throw LawError(indexed(field, i), "field '" + indexed(field, i) + "' must be a finite number > 0" + got(nodes[i]));
+      throw LawError(indexed(field, i),
+                     "field '" + indexed(field, i) + "' must be a finite number > 0" + got(nodes[i]));
     if (i > 0 && !(nodes[i] > nodes[i - 1]))
       throw LawError(indexed(field, i), "field '" + indexed(field, i) + "' must be > " + indexed(field, i - 1) +
                                             " (grid nodes strictly increasing)" + got(nodes[i]));
@@ -139,11 +140,11 @@ inline PointValues TableLaw::interpolate(double p_n, const Surface& s) const noe
   const Pair p1r0 = lerp(v[sp], v[sp + se], ce.t), p1r1 = lerp(v[sp + sr], v[sp + sr + se], ce.t);
   const Pair p0 = lerp(p0r0, p0r1, cr.t), p1 = lerp(p1r0, p1r1, cr.t);
   const Pair f = lerp(p0, p1, cp.t);
-  const Pair g = (p1 - p0) * cp.inv_h;  // d ln y/d ln p
+  const Pair g = (p1 - p0) * cp.inv_h; // d ln y/d ln p
   const double g_tau = g[0], g_delta = g[1];
-  const double inv_p = 1.0 / p_n;  // one division (see PowerLaw::at)
+  const double inv_p = 1.0 / p_n; // one division (see PowerLaw::at)
   const double tau = std::exp(f[0]), mu = tau * inv_p;
-  PointValues out{tau, mu, (g_tau - 1.0) * mu * inv_p, 0.0, 0.0};  // mu = tau/p: d ln mu/d ln p = g - 1
+  PointValues out{tau, mu, (g_tau - 1.0) * mu * inv_p, 0.0, 0.0}; // mu = tau/p: d ln mu/d ln p = g - 1
   if (has_delta_) {
     out.delta_l = std::exp(f[1]);
     out.ddelta_dp = g_delta * out.delta_l * inv_p;
@@ -178,6 +179,8 @@ TableLaw::Surface TableLaw::surface(double R_a, double E) const noexcept { retur
 
 PointValues TableLaw::at_surface(double p_n, const Surface& s) const noexcept { return interpolate(p_n, s); }
 
-PointValues TableLaw::at(double p_n, double R_a, double E) const noexcept { return interpolate(p_n, locate_surface(R_a, E)); }
+PointValues TableLaw::at(double p_n, double R_a, double E) const noexcept {
+  return interpolate(p_n, locate_surface(R_a, E));
+}
 
 } // namespace friction_law::runtime

@@ -56,8 +56,8 @@ Arguments::Arguments(std::string command, std::string summary)
   add_flag("json", "print the result as JSON (SI units) instead of a table");
 }
 
-void Arguments::add_number(const std::string& name, const std::string& unit, const std::string& help,
-                           NumberRange range, std::optional<double> default_value) {
+void Arguments::add_number(const std::string& name, const std::string& unit, const std::string& help, NumberRange range,
+                           std::optional<double> default_value) {
   Option o{Kind::number, unit, help, range, {}, std::nullopt};
   if (default_value) {
     std::ostringstream out;
@@ -117,8 +117,7 @@ void Arguments::assign(const std::string& name, const std::string& value, const 
     if (value != "true" && value != "false")
       throw UsageError("invalid --" + name + " = '" + value + "'" + origin + ": expected true or false");
     break;
-  case Kind::text:
-    break;
+  case Kind::text: break;
   }
   o.value = value;
 }
@@ -139,8 +138,10 @@ void Arguments::load_config(const std::string& path) {
   const std::string origin = " (from " + path + ")";
   for (const auto& [key, value] : doc.items()) {
     std::string text;
-    if (value.is_string()) text = value.get<std::string>();
-    else if (value.is_boolean()) text = value.get<bool>() ? "true" : "false";
+    if (value.is_string())
+      text = value.get<std::string>();
+    else if (value.is_boolean())
+      text = value.get<bool>() ? "true" : "false";
     else if (value.is_number()) {
       std::ostringstream out;
       out.precision(17);
@@ -168,9 +169,12 @@ bool Arguments::parse(std::span<const std::string> args) {
     } else {
       auto it = options_.find(name);
       if (it == options_.end()) throw UsageError("unknown option --" + name + " for '" + command_ + "' (see --help)");
-      if (it->second.kind == Kind::flag) value = "true";
-      else if (i + 1 < args.size()) value = args[++i];
-      else throw UsageError("option --" + name + " needs a value");
+      if (it->second.kind == Kind::flag)
+        value = "true";
+      else if (i + 1 < args.size())
+        value = args[++i];
+      else
+        throw UsageError("option --" + name + " needs a value");
     }
     given.emplace_back(name, value);
   }

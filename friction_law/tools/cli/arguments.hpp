@@ -4,8 +4,8 @@
 // Options given on the command line override the config file. Every number is checked against
 // its valid range here, so a bad input is reported with the option name the user typed.
 #include <limits>
-#include <optional>
 #include <map>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -40,11 +40,12 @@ public:
   Arguments(std::string command, std::string summary);
 
   // Declarations. A number without a default is optional: check has() before number().
-  void add_number(const std::string& name, const std::string& unit, const std::string& help,
-                  NumberRange range, std::optional<double> default_value = std::nullopt);
+  void add_number(const std::string& name, const std::string& unit, const std::string& help, NumberRange range,
+                  std::optional<double> default_value = std::nullopt);
   void add_choice(const std::string& name, const std::string& help, std::vector<std::string> choices,
                   std::string default_value);
-  void add_text(const std::string& name, const std::string& help, std::optional<std::string> default_value = std::nullopt);
+  void add_text(const std::string& name, const std::string& help,
+                std::optional<std::string> default_value = std::nullopt);
   void add_flag(const std::string& name, const std::string& help);
   // For commands whose --config is their input (a sweep configuration) rather than option values.
   void use_config_as_input(const std::string& help);
@@ -66,7 +67,7 @@ private:
     std::string unit, help;
     NumberRange range;
     std::vector<std::string> choices;
-    std::optional<std::string> value;  // kept as text until read, so config and argv share one path
+    std::optional<std::string> value; // kept as text until read, so config and argv share one path
   };
   void assign(const std::string& name, const std::string& value, const std::string& origin);
   void load_config(const std::string& path);

@@ -33,15 +33,18 @@ nlohmann::json statistics_json(const ErrorStatistics& s) {
 void add_kind(Report& out, nlohmann::json& kinds, const std::string& name, const runtime::Law& law,
               const std::vector<LawPoint3>& points, const std::vector<DirectValues>& direct, double build_seconds) {
   const LawAccuracy a = measure_accuracy(law, points, direct);
-  kinds.push_back({{"kind", name}, {"tau_s", statistics_json(a.shear_strength)},
+  kinds.push_back({{"kind", name},
+                   {"tau_s", statistics_json(a.shear_strength)},
                    {"delta_l", statistics_json(a.limiting_displacement)},
                    {"tau_s_batch", statistics_json(a.batch_shear_strength)},
                    {"delta_l_batch", statistics_json(a.batch_limiting_displacement)},
-                   {"batch_max_difference", a.batch_max_difference}, {"build_seconds", build_seconds}});
+                   {"batch_max_difference", a.batch_max_difference},
+                   {"build_seconds", build_seconds}});
   out.add(name + " tau_s p95", a.shear_strength.p95, "-", name + ": 95th percentile of |tau_s/direct - 1|");
   out.add(name + " tau_s p95 batch", a.batch_shear_strength.p95, "-", name + ": the same through the SIMD batch path");
   if (a.limiting_displacement.points > 0)
-    out.add(name + " delta_l p95", a.limiting_displacement.p95, "-", name + ": 95th percentile of |delta_l/direct - 1|");
+    out.add(name + " delta_l p95", a.limiting_displacement.p95, "-",
+            name + ": 95th percentile of |delta_l/direct - 1|");
   out.add(name + " batch difference", a.batch_max_difference, "-",
           name + ": largest |batch/scalar - 1| of tau_s and delta_l over the points");
 }
@@ -54,8 +57,8 @@ Report compute(const Arguments& a) {
   if (!a.has("config")) throw UsageError("option --config is required (a sweep configuration: model, box, surfaces)");
   const SweepConfig config = read_sweep_config(a.text("config"));
   const int threads = static_cast<int>(a.number("threads"));
-  const auto points = random_points(config, static_cast<std::size_t>(a.number("points")),
-                                    static_cast<std::uint64_t>(a.number("seed")));
+  const auto points =
+      random_points(config, static_cast<std::size_t>(a.number("points")), static_cast<std::uint64_t>(a.number("seed")));
   auto start = std::chrono::steady_clock::now();
   const auto direct = direct_values(config, points, threads);
   const double direct_seconds = seconds_since(start);
@@ -66,7 +69,8 @@ Report compute(const Arguments& a) {
           "direct model cost per point (CPU, all surfaces)");
   const double coulomb_mu = a.number("coulomb-mu");
   runtime::LawHeader h;
-  h.box = {{config.pressure.min, config.pressure.max}, {config.roughness.min, config.roughness.max},
+  h.box = {{config.pressure.min, config.pressure.max},
+           {config.roughness.min, config.roughness.max},
            {config.modulus.min, config.modulus.max}};
   add_kind(out, kinds, "coulomb", runtime::Law(h, runtime::CoulombLaw(coulomb_mu)), points, direct, 0.0);
   start = std::chrono::steady_clock::now();
@@ -77,7 +81,8 @@ Report compute(const Arguments& a) {
     std::size_t floored = 0;
     const runtime::Law table = table_from_model(config, n, threads, &floored);
     add_kind(out, kinds, "table-" + std::to_string(n), table, points, direct, seconds_since(start));
-    if (floored) out.add_warning("table " + std::to_string(n) + ": " + std::to_string(floored) + " zero node values floored");
+    if (floored)
+      out.add_warning("table " + std::to_string(n) + ": " + std::to_string(floored) + " zero node values floored");
   }
   out.add_series("kinds", kinds, "error statistics of every law kind against the direct model");
   return out;
@@ -86,9 +91,10 @@ Report compute(const Arguments& a) {
 } // namespace
 
 int run_accuracy(std::span<const std::string> args) {
-  Arguments a("accuracy", "Error of the law kinds (Coulomb, power law fitted on an 8^3 grid, tables of the given sizes)\n"
-                          "against the direct model of a sweep configuration at random points of its box:\n"
-                          "median, 95th percentile and maximum of the relative error of tau_s and delta_l.");
+  Arguments a("accuracy",
+              "Error of the law kinds (Coulomb, power law fitted on an 8^3 grid, tables of the given sizes)\n"
+              "against the direct model of a sweep configuration at random points of its box:\n"
+              "median, 95th percentile and maximum of the relative error of tau_s and delta_l.");
   a.use_config_as_input("sweep configuration: contact model, surfaces, material and the box (its axes)");
   a.add_number("points", "", "random points", NumberRange::closed(1, 1e7), 10000);
   a.add_number("seed", "", "seed of the random points", NumberRange::closed(0, 9007199254740992.0), 1);

@@ -2,9 +2,9 @@
 #include "cli/command.hpp"
 
 #include "friction_law/model/asperity.hpp"
-#include "friction_law/model/wlf.hpp"
 #include "friction_law/model/viscoelastic_adhesion.hpp"
 #include "friction_law/model/viscoelastic_contact.hpp"
+#include "friction_law/model/wlf.hpp"
 
 #include <cmath>
 #include <string>
@@ -24,27 +24,32 @@ void declare(Arguments& a) {
   a.add_number("g1", "Pa", "SLS spring in series (instantaneous modulus, eq. 4.13)", pos, 6.4e7);
   a.add_number("g2", "Pa", "SLS spring of the Kelvin element", pos, 2.3e8);
   a.add_number("eta1", "Pa s", "SLS dashpot viscosity", pos, 1.5e9);
-  a.add_text("prony", "generalised Kelvin creep series 'J0,J1:lambda1,J2:lambda2,...' (1/Pa, s); replaces g1, g2, eta1");
+  a.add_text("prony",
+             "generalised Kelvin creep series 'J0,J1:lambda1,J2:lambda2,...' (1/Pa, s); replaces g1, g2, eta1");
   a.add_number("h", "m", "interfacial layer thickness", pos, d.layer.thickness);
   a.add_number("g3", "Pa", "Maxwell layer spring", pos, d.layer.shear_modulus);
   a.add_number("eta2", "Pa s", "Maxwell layer dashpot viscosity", pos, d.layer.viscosity);
   a.add_number("c1", "N/s^c2", "tangential loading F_t = c1 t^c2", pos, d.loading.c1);
   a.add_number("c2", "-", "exponent of the tangential loading", pos, d.loading.c2);
   a.add_choice("adhesion", "adhesion model: none or the modified JKR of app. B.2", {"none", "jkr"}, "none");
-  a.add_number("W12", "J/m^2", "thermodynamic work of adhesion (with --adhesion jkr)", NumberRange::non_negative(), 0.071);
+  a.add_number("W12", "J/m^2", "thermodynamic work of adhesion (with --adhesion jkr)", NumberRange::non_negative(),
+               0.071);
   a.add_number("Wv", "J/m^2", "loading work of adhesion W_v; default W12/k_v (eq. 4.25)", NumberRange::non_negative());
   a.add_number("ramp-time", "s", "normal load rises linearly over this time, then holds (0 = step)",
                NumberRange::non_negative(), 0.0);
   a.add_number("temperature", "K", "use temperature: shifts the bulk's retardation times by WLF (eq. 3.2-3.5)",
                NumberRange::positive());
   a.add_number("T0", "K", "temperature at which the SLS parameters were measured", NumberRange::positive(), 293.15);
-  a.add_choice("wlf-material", "Table 3.1 polyurethane giving Tg and Tr for the WLF shift", {"pu80", "pu90", "pu95"}, "pu95");
+  a.add_choice("wlf-material", "Table 3.1 polyurethane giving Tg and Tr for the WLF shift", {"pu80", "pu90", "pu95"},
+               "pu95");
   a.add_number("tolerance", "-", "relative tolerance of the eq. 4.61 root", NumberRange::open(0.0, 1.0), 1e-12);
   a.add_number("curve-points", "-", "points of the F_t-delta_t pre-sliding curve in the JSON output",
                NumberRange::closed(0.0, 100000.0), 50.0);
-  a.add_number("contact-history", "s", "end time of a contact radius series a(t), t from 0, in the JSON output (0 = none)",
+  a.add_number("contact-history", "s",
+               "end time of a contact radius series a(t), t from 0, in the JSON output (0 = none)",
                NumberRange::non_negative(), 0.0);
-  a.add_number("history-points", "-", "points of the --contact-history series", NumberRange::closed(2.0, 100000.0), 50.0);
+  a.add_number("history-points", "-", "points of the --contact-history series", NumberRange::closed(2.0, 100000.0),
+               50.0);
 }
 
 double parse_prony_number(const std::string& text, const std::string& whole) {
@@ -67,7 +72,8 @@ ViscoelasticMaterial parse_prony(const std::string& text) {
     const auto colon = items[i].find(':');
     if (colon == std::string::npos)
       throw UsageError("invalid --prony = '" + text + "': branch '" + items[i] + "' must be J:lambda");
-    branches.push_back({parse_prony_number(items[i].substr(0, colon), text), parse_prony_number(items[i].substr(colon + 1), text)});
+    branches.push_back(
+        {parse_prony_number(items[i].substr(0, colon), text), parse_prony_number(items[i].substr(colon + 1), text)});
   }
   return ViscoelasticMaterial::prony(j0, branches);
 }
@@ -84,14 +90,14 @@ AsperityInputs inputs_from(const Arguments& a) {
   AsperityInputs in = table_4_6_inputs(a.number("Fn"));
   in.radius = a.number("R");
   in.poisson_ratio = a.number("nu");
-  in.material = a.has("prony") ? parse_prony(a.text("prony"))
-                               : ViscoelasticMaterial::standard_linear_solid(a.number("g1"), a.number("g2"), a.number("eta1"));
+  in.material = a.has("prony")
+                    ? parse_prony(a.text("prony"))
+                    : ViscoelasticMaterial::standard_linear_solid(a.number("g1"), a.number("g2"), a.number("eta1"));
   in.layer = {a.number("h"), a.number("g3"), a.number("eta2")};
   in.loading = {a.number("c1"), a.number("c2")};
   if (a.has("temperature")) in.material = shift_to_temperature(in.material, temperature_shift(a));
   in.normal.ramp_time = a.number("ramp-time");
-  if (a.text("adhesion") == "jkr")
-    in.adhesion = Adhesion{a.number("W12"), a.has("Wv") ? a.number("Wv") : -1.0};
+  if (a.text("adhesion") == "jkr") in.adhesion = Adhesion{a.number("W12"), a.has("Wv") ? a.number("Wv") : -1.0};
   return in;
 }
 
@@ -118,8 +124,9 @@ nlohmann::json contact_history_json(const AsperityInputs& in, double end, int po
     phi.push_back(compliance);
     av.push_back(viscoelastic_contact_under_load(in.radius, in.normal, in.material, ti).contact_radius);
     if (in.adhesion) {
-      const auto c = viscoelastic_jkr_contact(in.radius, in.normal.normal_load, compliance, in.adhesion->work_of_adhesion,
-                                              loading_work_of_adhesion(*in.adhesion, in.material));
+      const auto c =
+          viscoelastic_jkr_contact(in.radius, in.normal.normal_load, compliance, in.adhesion->work_of_adhesion,
+                                   loading_work_of_adhesion(*in.adhesion, in.material));
       a1v.push_back(c.contact_radius);
       acv.push_back(c.compressive_radius);
       fn1.push_back(c.apparent_load);
@@ -138,7 +145,8 @@ Report compute(const Arguments& a) {
   out.add("F_s", r.static_friction_force, "N", "static friction force (eq. 4.58)");
   out.add("mu_s", r.static_friction_coefficient, "-", "static friction coefficient F_s/(F_n + F_a) (eq. 4.49)");
   out.add("delta_l", r.limiting_displacement, "m", "limiting displacement (eq. 4.59)");
-  out.add("a", r.contact_radius, "m", in.adhesion ? "compressive contact radius a_cv (eq. B.12)" : "contact radius a_v (eq. B.3)");
+  out.add("a", r.contact_radius, "m",
+          in.adhesion ? "compressive contact radius a_cv (eq. B.12)" : "contact radius a_v (eq. B.3)");
   out.add("p_max", r.peak_pressure, "Pa", "peak contact pressure at t_max");
   out.add("tau_mean", r.mean_shear_strength, "Pa", "mean shear strength F_s/(pi a^2)");
   out.add("F_total", r.total_normal_load, "N", "normal load including adhesion, F_n + F_a");
@@ -146,7 +154,8 @@ Report compute(const Arguments& a) {
   out.add("sliding_at_start", r.sliding_at_start, "eq. 4.61 has no positive root: the layer yields at once");
   out.add("residual", r.relative_residual, "-", "relative residual of eq. 4.61 at t_max");
   const int points = static_cast<int>(a.number("curve-points"));
-  if (points >= 2) out.add_series("curve", curve_json(pre_sliding_curve(in, r, points)), "pre-sliding F_t(delta_t), Fig. 4.22");
+  if (points >= 2)
+    out.add_series("curve", curve_json(pre_sliding_curve(in, r, points)), "pre-sliding F_t(delta_t), Fig. 4.22");
   if (const double end = a.number("contact-history"); end > 0.0)
     out.add_series("contact_history", contact_history_json(in, end, static_cast<int>(a.number("history-points"))),
                    "contact radius vs time: t, phi, a_v and, with adhesion, a_1v, a_cv, F_n1 (Fig. 4.15)");

@@ -15,7 +15,8 @@ using namespace friction_law::model;
 
 void declare(Arguments& a) {
   const auto pos = NumberRange::positive();
-  a.add_choice("model", "contact model: statistical (summits; Table 5.1 parameters, or of --surface), "
+  a.add_choice("model",
+               "contact model: statistical (summits; Table 5.1 parameters, or of --surface), "
                "deterministic (equivalent asperities) or bem (bulk deformation) on --surface",
                {"statistical", "deterministic", "bem"}, "statistical");
   a.add_number("beta", "m", "mean summit radius (Table 5.1)", pos, 343.4e-6);
@@ -29,8 +30,10 @@ void declare(Arguments& a) {
   a.add_number("g1", "Pa", "SLS spring in series", pos, 6.4e7);
   a.add_number("g2", "Pa", "SLS spring of the Kelvin element", pos, 2.3e8);
   a.add_number("eta1", "Pa s", "SLS dashpot viscosity", pos, 1.5e9);
-  a.add_choice("local-friction", "local mu_l(F_n): the chapter 4 model per summit, its fitted power law, "
-               "or a given power law", {"direct", "fitted", "power-law"}, "power-law");
+  a.add_choice("local-friction",
+               "local mu_l(F_n): the chapter 4 model per summit, its fitted power law, "
+               "or a given power law",
+               {"direct", "fitted", "power-law"}, "power-law");
   a.add_number("mu-c", "N^-k", "coefficient c of a given mu_l = c F_n^k (Table 5.2)", pos, 6.1e-4);
   a.add_number("mu-k", "-", "exponent k of a given mu_l = c F_n^k", NumberRange::closed(-5.0, 5.0), -0.61);
   a.add_number("h", "m", "interfacial layer thickness (direct/fitted local friction, --surface models)", pos, 5e-8);
@@ -48,8 +51,7 @@ void declare(Arguments& a) {
 double nominal_area(const Arguments& a) { return a.has("nominal-area") ? a.number("nominal-area") : 6e-4; }
 
 double total_load(const Arguments& a) {
-  if (a.has("load") == a.has("nominal-pressure"))
-    throw UsageError("give exactly one of --load and --nominal-pressure");
+  if (a.has("load") == a.has("nominal-pressure")) throw UsageError("give exactly one of --load and --nominal-pressure");
   return a.has("load") ? a.number("load") : a.number("nominal-pressure") * nominal_area(a);
 }
 
@@ -132,7 +134,8 @@ Report compute(const Arguments& a) {
   out.add("model", std::string("statistical"), "Greenwood-Williamson summits, thesis section 5.1");
   out.add("local_friction", local, "how mu_l(F_n) of a summit is obtained");
   add_result(out, main.result, in.total_load, in.surface.nominal_area);
-  out.add("p_max", highest_summit_pressure(in, main.result.contact.separation), "Pa", "Hertz peak pressure of the highest summit");
+  out.add("p_max", highest_summit_pressure(in, main.result.contact.separation), "Pa",
+          "Hertz peak pressure of the highest summit");
   out.add("summit_nodes", static_cast<double>(main.result.summit_nodes), "-", "summit classes integrated");
   out.add("solve_time", main.seconds, "s", "wall time of the solve");
   if (local == "fitted") {
@@ -148,10 +151,12 @@ Report compute(const Arguments& a) {
     out.add(name + "_mu_s", alt.result.static_friction_coefficient, "-", "mu_s with the " + name + " local law");
     out.add(name + "_delta_l", alt.result.limiting_displacement, "m", "delta_lg with the " + name + " local law");
     out.add(name + "_solve_time", alt.seconds, "s", "wall time with the " + name + " local law");
-    out.add("mu_s_relative_difference", alt.result.static_friction_coefficient / main.result.static_friction_coefficient - 1.0,
-            "-", name + " relative to " + local);
+    out.add("mu_s_relative_difference",
+            alt.result.static_friction_coefficient / main.result.static_friction_coefficient - 1.0, "-",
+            name + " relative to " + local);
   }
-  if (points >= 2) out.add_series("curve", curve_json(main.result), "F_t = F_stick + F_slip against delta_t (Fig. 5.6)");
+  if (points >= 2)
+    out.add_series("curve", curve_json(main.result), "F_t = F_stick + F_slip against delta_t (Fig. 5.6)");
   return out;
 }
 

@@ -12,7 +12,8 @@ namespace {
 
 void declare(Arguments& a) {
   declare_law_options(a);
-  a.add_text("direct", "instead of --law: evaluate the contact model of this sweep configuration at the point (the direct tier; milliseconds)");
+  a.add_text("direct", "instead of --law: evaluate the contact model of this sweep configuration at the point (the "
+                       "direct tier; milliseconds)");
   a.add_number("p", "Pa", "nominal contact pressure p_n", NumberRange::non_negative());
   a.add_number("Ra", "m", "average roughness R_a", NumberRange::positive());
   a.add_number("E", "Pa", "rubber elasticity modulus E", NumberRange::positive());
@@ -36,7 +37,8 @@ Report compute_direct(const Arguments& a) {
     throw std::runtime_error(std::string("direct evaluation failed: ") + runtime::status_name(e.status));
   Report out;
   add_values(out, e);
-  out.add("status", std::string(runtime::status_name(e.status)), "ok, or extrapolated outside the configuration's axes");
+  out.add("status", std::string(runtime::status_name(e.status)),
+          "ok, or extrapolated outside the configuration's axes");
   out.add("kind", std::string("direct"), "the " + law.config().model + " contact model evaluated at the point");
   return out;
 }
@@ -59,7 +61,8 @@ Report compute(const Arguments& a) {
   out.add("status", std::string(runtime::status_name(e.status)), "ok, clamped or extrapolated");
   out.add("policy", std::string(runtime::policy_name(policy)), "out-of-range policy applied");
   out.add("kind", std::string(runtime::kind_name(law.kind())), "kind of law");
-  if (!e.in_range) out.add_warning(std::string("the point lies outside the validity box: ") + runtime::status_name(e.status));
+  if (!e.in_range)
+    out.add_warning(std::string("the point lies outside the validity box: ") + runtime::status_name(e.status));
   return out;
 }
 

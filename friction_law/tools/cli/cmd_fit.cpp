@@ -28,9 +28,15 @@ std::vector<SweepRow> read_all_results(const std::string& path) {
 }
 
 nlohmann::json law_json(const PowerLawFitResult& f) {
-  return {{"C", f.coefficient}, {"a_p", f.exponents[0]}, {"b_Ra", f.exponents[1]}, {"c_E", f.exponents[2]},
-          {"R2", f.r_squared}, {"rms_relative_error", f.rms_relative_error},
-          {"max_relative_error", f.max_relative_error}, {"points", f.points}, {"excluded", f.excluded}};
+  return {{"C", f.coefficient},
+          {"a_p", f.exponents[0]},
+          {"b_Ra", f.exponents[1]},
+          {"c_E", f.exponents[2]},
+          {"R2", f.r_squared},
+          {"rms_relative_error", f.rms_relative_error},
+          {"max_relative_error", f.max_relative_error},
+          {"points", f.points},
+          {"excluded", f.excluded}};
 }
 
 // Rows outside the contact model's validity (sweep_results.hpp) are refused unless the user says
@@ -41,7 +47,9 @@ enum class InvalidRows { refuse, drop, include };
 InvalidRows invalid_rows_policy(const Arguments& a) {
   if (a.flag("drop-invalid") && a.flag("include-invalid"))
     throw UsageError("give at most one of --drop-invalid and --include-invalid");
-  return a.flag("drop-invalid") ? InvalidRows::drop : a.flag("include-invalid") ? InvalidRows::include : InvalidRows::refuse;
+  return a.flag("drop-invalid")      ? InvalidRows::drop
+         : a.flag("include-invalid") ? InvalidRows::include
+                                     : InvalidRows::refuse;
 }
 
 bool valid_for(const SweepRow& r, FittedQuantity q) {
@@ -101,12 +109,14 @@ void add_two_variable_forms(Report& out, const std::vector<SweepRow>& rows, cons
     const auto at_e = rows_at(rows_for(rows, q, policy), 2, e_ref);
     const auto at_ra = rows_at(rows_for(rows, q, policy), 1, ra_ref);
     try {
-      add_fit(out, name_of(q) + "_pRa", fit_power_law(at_e, q, {true, true, false}), name_of(q) + "(p_n, R_a), eq. 7.1-7.2 form");
+      add_fit(out, name_of(q) + "_pRa", fit_power_law(at_e, q, {true, true, false}),
+              name_of(q) + "(p_n, R_a), eq. 7.1-7.2 form");
     } catch (const friction_law::InputError&) {
       out.add_warning(name_of(q) + "(p_n, R_a) not fitted: p_n and R_a must both vary at E_ref");
     }
     try {
-      add_fit(out, name_of(q) + "_pE", fit_power_law(at_ra, q, {true, false, true}), name_of(q) + "(p_n, E), eq. 7.3-7.4 form");
+      add_fit(out, name_of(q) + "_pE", fit_power_law(at_ra, q, {true, false, true}),
+              name_of(q) + "(p_n, E), eq. 7.3-7.4 form");
     } catch (const friction_law::InputError&) {
       out.add_warning(name_of(q) + "(p_n, E) not fitted: p_n and E must both vary at Ra_ref");
     }
@@ -123,8 +133,8 @@ void write_law_file(const Arguments& a, const std::vector<SweepRow>& rows, const
                     const PowerLawFitResult& delta) {
   runtime::LawHeader h;
   h.name = a.text("name");
-  h.description = "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares over sweep results '" +
-                  a.text("results") + "'";
+  h.description =
+      "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares over sweep results '" + a.text("results") + "'";
   auto range = [&](auto member) {
     runtime::Interval i{rows.front().*member, rows.front().*member};
     for (const auto& r : rows) i.min = std::min(i.min, r.*member), i.max = std::max(i.max, r.*member);
@@ -150,7 +160,8 @@ Report compute(const Arguments& a) {
   const auto valid = static_cast<double>(std::count_if(rows.begin(), rows.end(), valid_row));
   out.add("valid_rows", valid, "", "rows within the contact model's validity for both F_s and delta_l");
   if (valid < static_cast<double>(rows.size()))
-    out.add_warning(std::to_string(rows.size() - static_cast<std::size_t>(valid)) + " rows outside the model's validity " +
+    out.add_warning(std::to_string(rows.size() - static_cast<std::size_t>(valid)) +
+                    " rows outside the model's validity " +
                     (policy == InvalidRows::drop ? "left out" : "fitted (--include-invalid)"));
   std::array<bool, 3> varies{};
   for (const auto& r : rows) {
@@ -158,7 +169,8 @@ Report compute(const Arguments& a) {
     varies[1] = varies[1] || r.roughness != rows.front().roughness;
     varies[2] = varies[2] || r.modulus != rows.front().modulus;
   }
-  for (const auto q : {FittedQuantity::friction_force, FittedQuantity::limiting_displacement, FittedQuantity::shear_strength})
+  for (const auto q :
+       {FittedQuantity::friction_force, FittedQuantity::limiting_displacement, FittedQuantity::shear_strength})
     add_fit(out, name_of(q), fit_power_law(rows_for(rows, q, policy), q, varies),
             name_of(q) + " = C p_n^a R_a^b E^c over the whole box");
   add_two_variable_forms(out, rows, a, policy);
@@ -168,8 +180,11 @@ Report compute(const Arguments& a) {
     for (const auto& r : rows)
       if (policy != InvalidRows::drop || valid_row(r)) box_rows.push_back(r);
     if (box_rows.empty()) throw UsageError("no sweep row is valid for both F_s and delta_l: no law file written");
-    write_law_file(a, box_rows, fit_power_law(rows_for(rows, FittedQuantity::shear_strength, policy), FittedQuantity::shear_strength, varies),
-                   fit_power_law(rows_for(rows, FittedQuantity::limiting_displacement, policy), FittedQuantity::limiting_displacement, varies));
+    write_law_file(
+        a, box_rows,
+        fit_power_law(rows_for(rows, FittedQuantity::shear_strength, policy), FittedQuantity::shear_strength, varies),
+        fit_power_law(rows_for(rows, FittedQuantity::limiting_displacement, policy),
+                      FittedQuantity::limiting_displacement, varies));
     out.add("law_file", a.text("output"), "power-law law file written (docs/law-file.md)");
   }
   return out;

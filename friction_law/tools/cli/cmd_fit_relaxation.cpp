@@ -15,7 +15,7 @@ model::RelaxationCurve read_curve(const std::string& path) {
   try {
     return model::read_relaxation_csv(std::filesystem::path(path));
   } catch (const model::DataFileError& e) {
-    throw UsageError(std::string("invalid --csv file: ") + e.what());  // a bad file is bad input: exit 2
+    throw UsageError(std::string("invalid --csv file: ") + e.what()); // a bad file is bad input: exit 2
   }
 }
 
@@ -46,7 +46,8 @@ void add_quality(Report& r, const model::SlsFit& fit) {
 }
 
 // Optional multi-branch fit on a fixed log grid (prony_fit.hpp), reported beside the SLS.
-void add_prony(Report& r, const model::RelaxationCurve& curve, const Arguments& a, const model::RelaxationFitOptions& sls) {
+void add_prony(Report& r, const model::RelaxationCurve& curve, const Arguments& a,
+               const model::RelaxationFitOptions& sls) {
   const double n = a.number("prony-branches");
   if (n != std::floor(n))
     throw UsageError("invalid --prony-branches = " + std::to_string(n) + ": valid range is an integer in [1, " +

@@ -57,8 +57,8 @@ template <class F> Report guarded(F body) {
 std::size_t integer_option(const Arguments& a, const std::string& name, double lo, double hi) {
   const double v = a.number(name);
   if (v != std::floor(v) || v < lo || v > hi)
-    throw UsageError("invalid --" + name + " = " + format_value(v) + ": valid range is integers in [" + format_value(lo) +
-                     ", " + format_value(hi) + "]");
+    throw UsageError("invalid --" + name + " = " + format_value(v) + ": valid range is integers in [" +
+                     format_value(lo) + ", " + format_value(hi) + "]");
   return static_cast<std::size_t>(v);
 }
 
@@ -88,12 +88,15 @@ void declare_generate(Arguments& a) {
   a.add_number("dx", "m", "grid spacing along x", NumberRange::positive(), 1e-6);
   a.add_number("dy", "m", "grid spacing along y [default: dx]", NumberRange::positive());
   a.add_number("Rq", "m", "RMS roughness (exact in the output); give --Rq or --Ra", NumberRange::positive());
-  a.add_number("Ra", "m", "average roughness, converted as Rq = sqrt(pi/2) Ra (Gaussian heights)", NumberRange::positive());
+  a.add_number("Ra", "m", "average roughness, converted as Rq = sqrt(pi/2) Ra (Gaussian heights)",
+               NumberRange::positive());
   a.add_number("beta-x", "m", "exponential: correlation length along x (ACF = 1/e)", NumberRange::positive());
   a.add_number("beta-y", "m", "exponential: correlation length along y [default: beta-x]", NumberRange::positive());
   a.add_number("hurst", "", "self-affine: Hurst exponent H", NumberRange{0.0, 1.0, true, false}, 0.8);
-  a.add_number("lambda-short", "m", "self-affine: short-wavelength cut-off (>= 2 max(dx, dy))", NumberRange::positive());
-  a.add_number("lambda-long", "m", "self-affine: long-wavelength cut-off (<= min(nx dx, ny dy))", NumberRange::positive());
+  a.add_number("lambda-short", "m", "self-affine: short-wavelength cut-off (>= 2 max(dx, dy))",
+               NumberRange::positive());
+  a.add_number("lambda-long", "m", "self-affine: long-wavelength cut-off (<= min(nx dx, ny dy))",
+               NumberRange::positive());
   a.add_number("seed", "", "random seed (same seed, same surface)", NumberRange::closed(0, 9007199254740992.0), 1);
   a.add_text("output", "output file; format from the extension (.gsf, .xyz, .txt)");
 }
@@ -176,8 +179,10 @@ void add_summit_theory(Report& r, const SpectralMoments& mo) {
 }
 
 void add_correlation_length(Report& r, const std::optional<double>& l, const std::string& key) {
-  if (l) r.add(key, *l, "m", "lag where the normalised ACF falls to 1/e");
-  else r.add_warning(key + " not reported: the ACF stays above 1/e over the whole map");
+  if (l)
+    r.add(key, *l, "m", "lag where the normalised ACF falls to 1/e");
+  else
+    r.add_warning(key + " not reported: the ACF stays above 1/e over the whole map");
 }
 
 void add_histogram(Report& r, const HeightMap& map, std::size_t bins) {
@@ -256,14 +261,16 @@ struct Action {
 };
 
 constexpr Action actions[] = {
-    {"generate", "Generate a random rough surface (Hu & Tonder Fourier filtering for the exponential ACF, "
-                 "random phases for self-affine) and write it; the file records beta/dx or the cut-offs.",
+    {"generate",
+     "Generate a random rough surface (Hu & Tonder Fourier filtering for the exponential ACF, "
+     "random phases for self-affine) and write it; the file records beta/dx or the cut-offs.",
      declare_generate, compute_generate},
-    {"analyze", "Roughness (eq. 3.19-3.25), nine-point summits, spectral moments and 1/e correlation lengths "
-                "of a height map; the file is given as the first argument or as --input FILE.",
+    {"analyze",
+     "Roughness (eq. 3.19-3.25), nine-point summits, spectral moments and 1/e correlation lengths "
+     "of a height map; the file is given as the first argument or as --input FILE.",
      declare_analyze, compute_analyze},
-    {"convert", "Read a height map and write it in another format (optionally with its form removed).",
-     declare_convert, compute_convert},
+    {"convert", "Read a height map and write it in another format (optionally with its form removed).", declare_convert,
+     compute_convert},
 };
 
 } // namespace

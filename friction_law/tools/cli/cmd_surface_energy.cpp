@@ -116,7 +116,8 @@ int run_surface_energy(std::span<const std::string> args) {
       "  equation-of-state  Li-Neumann, eq. 3.13: --liquid, --theta-advancing (used as the contact angle)\n"
       "  components         van Oss-Chaudhury-Good, eq. 3.17: three liquids; --theta-advancing is the angle\n"
       "                     of --liquid, --theta2 of --liquid2, --theta3 of --liquid3\n"
-      "Liquids: " + liquid_list());
+      "Liquids: " +
+          liquid_list());
   arguments.add_choice("method", "how to compute gamma_s", {"chibowski", "equation-of-state", "components"},
                        "chibowski");
   arguments.add_choice("liquid", "probe liquid", liquid_names(), "water");

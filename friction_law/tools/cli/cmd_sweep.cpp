@@ -28,7 +28,8 @@ void declare(Arguments& a) {
   for (const auto& name : fit::sweep_model_names()) models.push_back(name);
   a.add_choice("model", "contact model, overriding the configuration's \"model\"", models, "config");
   a.add_number("threads", "", "worker threads (0 = all cores)", NumberRange::closed(0, 1024), 0);
-  a.add_number("stop-after", "", "run at most this many new tasks, then stop (0 = all)", NumberRange::closed(0, 1e12), 0);
+  a.add_number("stop-after", "", "run at most this many new tasks, then stop (0 = all)", NumberRange::closed(0, 1e12),
+               0);
   a.add_flag("quiet", "no progress lines on stderr");
 }
 

@@ -20,8 +20,10 @@ void declare(Arguments& a) {
   a.add_number("p-min", "Pa", "lowest nominal pressure of the grid", NumberRange::positive());
   a.add_number("p-max", "Pa", "highest nominal pressure of the grid", NumberRange::positive());
   a.add_number("n-p", "-", "number of log-spaced pressures", NumberRange::closed(1.0, 1e6), 50.0);
-  a.add_number("Ra", "m", "average roughness R_a [default: geometric centre of the law's box]", NumberRange::positive());
-  a.add_number("E", "Pa", "rubber elasticity modulus E [default: geometric centre of the law's box]", NumberRange::positive());
+  a.add_number("Ra", "m", "average roughness R_a [default: geometric centre of the law's box]",
+               NumberRange::positive());
+  a.add_number("E", "Pa", "rubber elasticity modulus E [default: geometric centre of the law's box]",
+               NumberRange::positive());
   a.add_text("output", "CSV file to write (written to a temporary file, then renamed)");
 }
 
@@ -37,7 +39,8 @@ Report compute(const Arguments& a) {
   const runtime::OutOfRangePolicy policy = policy_of(a, law);
   const double p_min = a.number("p-min"), p_max = a.number("p-max"), n_text = a.number("n-p");
   if (!(p_max >= p_min)) throw UsageError("invalid --p-max = " + csv_number(p_max) + ": valid range is >= --p-min");
-  if (n_text != std::floor(n_text)) throw UsageError("invalid --n-p = " + csv_number(n_text) + ": expected a whole number");
+  if (n_text != std::floor(n_text))
+    throw UsageError("invalid --n-p = " + csv_number(n_text) + ": expected a whole number");
   const auto n = static_cast<std::size_t>(n_text);
   const double ra = a.has("Ra") ? a.number("Ra") : law.box().R_a.geometric_centre();
   const double E = a.has("E") ? a.number("E") : law.box().E.geometric_centre();
@@ -65,7 +68,8 @@ Report compute(const Arguments& a) {
   out.add("clamped", static_cast<double>(counters.clamped), "-", "rows clamped to the validity box");
   out.add("extrapolated", static_cast<double>(counters.extrapolated), "-", "rows extrapolated beyond the validity box");
   out.add("policy", std::string(runtime::policy_name(policy)), "out-of-range policy applied");
-  if (counters.clamped + counters.extrapolated > 0) out.add_warning("some rows lie outside the law's validity box (in_range = 0)");
+  if (counters.clamped + counters.extrapolated > 0)
+    out.add_warning("some rows lie outside the law's validity box (in_range = 0)");
   return out;
 }
 

@@ -26,8 +26,8 @@ std::optional<model::WlfPreset> preset(const Arguments& a) {
 void add_range_flag(Report& r, const std::string& key, const std::string& symbol, double t, bool inside, double tg) {
   r.add(key, inside, symbol + " within Tg < T < Tg + 100 K");
   if (!inside)
-    r.add_warning(symbol + " = " + kelvin(t) + " is outside the WLF validity range Tg < T < Tg + 100 K = (" + kelvin(tg) +
-                  ", " + kelvin(tg + 100.0) + "): the shift is an extrapolation");
+    r.add_warning(symbol + " = " + kelvin(t) + " is outside the WLF validity range Tg < T < Tg + 100 K = (" +
+                  kelvin(tg) + ", " + kelvin(tg + 100.0) + "): the shift is an extrapolation");
 }
 
 Report compute(const Arguments& a) {

@@ -17,8 +17,7 @@ ViscoelasticMaterial material_from(const Arguments& a) {
 }
 
 double load_from(const Arguments& a, const HeightMap& map) {
-  if (a.has("load") == a.has("nominal-pressure"))
-    throw UsageError("give exactly one of --load and --nominal-pressure");
+  if (a.has("load") == a.has("nominal-pressure")) throw UsageError("give exactly one of --load and --nominal-pressure");
   if (a.has("load")) return a.number("load");
   const double area = a.has("nominal-area") ? a.number("nominal-area") : map.length_x() * map.length_y();
   return a.number("nominal-pressure") * area;
@@ -33,10 +32,12 @@ ContactInputs inputs_from(const Arguments& a, const HeightMap& map) {
   in.friction.poisson_ratio = a.number("nu");
   in.friction.layer = {a.number("h"), a.number("g3"), a.number("eta2")};
   in.friction.displacement_rate = a.number("delta-rate");
-  in.friction.sliding = a.text("sliding") == "held" ? SlidingSpotLoad::held_at_sliding : SlidingSpotLoad::current_displacement;
+  in.friction.sliding =
+      a.text("sliding") == "held" ? SlidingSpotLoad::held_at_sliding : SlidingSpotLoad::current_displacement;
   in.friction.curve_points = static_cast<int>(a.number("curve-points"));
   in.spots = {a.text("connectivity") == "8" ? Connectivity::eight : Connectivity::four, a.flag("periodic")};
-  in.summit_heights = a.text("summit-heights") == "empirical" ? SummitHeightModel::empirical : SummitHeightModel::gaussian;
+  in.summit_heights =
+      a.text("summit-heights") == "empirical" ? SummitHeightModel::empirical : SummitHeightModel::gaussian;
   in.bem_relative_tolerance = a.number("bem-tolerance");
   in.bem_max_iterations = static_cast<int>(a.number("max-iterations"));
   in.keep_fields = a.has("write-pressure") || a.has("write-spots");
@@ -55,11 +56,13 @@ nlohmann::json curve_json(const MultiAsperityFriction& f) {
 // Per-spot table, columns of equal length (Fig. 5.18–5.19: local area against local load).
 nlohmann::json spot_table(const ContactResult& r) {
   nlohmann::json cols = nlohmann::json::object();
-  for (const char* k : {"area", "load", "radius", "t_max", "F_s", "delta_l", "x", "y"}) cols[k] = nlohmann::json::array();
+  for (const char* k : {"area", "load", "radius", "t_max", "F_s", "delta_l", "x", "y"})
+    cols[k] = nlohmann::json::array();
   for (const auto& s : r.spots) {
     cols["area"].push_back(s.contact_area), cols["load"].push_back(s.friction.normal_load);
     cols["radius"].push_back(s.friction.radius), cols["t_max"].push_back(s.friction.t_max);
-    cols["F_s"].push_back(s.friction.static_friction_force), cols["delta_l"].push_back(s.friction.limiting_displacement);
+    cols["F_s"].push_back(s.friction.static_friction_force),
+        cols["delta_l"].push_back(s.friction.limiting_displacement);
     cols["x"].push_back(s.centroid_x), cols["y"].push_back(s.centroid_y);
   }
   return cols;
@@ -73,7 +76,7 @@ void write_fields(const Arguments& a, ContactResult& r, Report& out) {
       return;
     }
     map->set_metadata("quantity", quantity);
-    map->set_metadata("unit", unit);  // stored as "heights": the file's z unit label does not apply
+    map->set_metadata("unit", unit); // stored as "heights": the file's z unit label does not apply
     write_height_map(*map, a.text(option));
     out.add(option, a.text(option), std::string("written: ") + quantity);
   };
@@ -86,9 +89,12 @@ void add_validity(Report& out, const ContactValidity& v) {
   out.add("valid_F_s", v.friction_force, "F_s, mu_s within the model's assumptions (docs/theory/full-contact.md)");
   out.add("valid_delta_l", v.limiting_displacement, "delta_l within the model's assumptions");
   out.add_series("validity",
-                 {{"valid", v.valid()}, {"F_s", v.friction_force}, {"delta_l", v.limiting_displacement},
+                 {{"valid", v.valid()},
+                  {"F_s", v.friction_force},
+                  {"delta_l", v.limiting_displacement},
                   {"sliding_area_fraction", v.sliding_area_fraction},
-                  {"largest_spot_fraction", v.largest_spot_fraction}, {"creep_area_cap", v.creep_area_cap},
+                  {"largest_spot_fraction", v.largest_spot_fraction},
+                  {"creep_area_cap", v.creep_area_cap},
                   {"limits", v.limits}},
                  "whether the result lies within the contact model's assumptions, and which it left");
   for (const auto& limit : v.limits) out.add_warning("outside the model's validity: " + limit);
@@ -101,7 +107,8 @@ void add_result(Report& out, const ContactResult& r) {
   out.add("area_fraction", r.area_fraction, "-", "A_r / A_n");
   out.add("mean_pressure", r.mean_pressure, "Pa", "mean real contact pressure F_nt / A_r");
   out.add("p_max", r.peak_pressure, "Pa", "largest contact pressure");
-  out.add("iterations", static_cast<double>(r.iterations), "-", "load evaluations of the separation root (BEM: iterations)");
+  out.add("iterations", static_cast<double>(r.iterations), "-",
+          "load evaluations of the separation root (BEM: iterations)");
   out.add("residual", r.residual, "-", "BEM relative residual (0 for the other models)");
   out.add("separation", r.separation, "m", "flat from the mean plane of the map (bem: mean gap)");
   out.add("F_nt", r.total_load, "N", "total normal load");
@@ -138,7 +145,8 @@ void declare_surface_contact(Arguments& a) {
   a.add_choice("connectivity", "neighbours that join cells into one spot", {"4", "8"}, "4");
   a.add_choice("summit-heights", "statistical model on a map: Gaussian or the measured summit heights",
                {"gaussian", "empirical"}, "gaussian");
-  a.add_number("delta-rate", "m/s", "imposed tangential displacement delta_t = c t (Table 5.5)", NumberRange::positive(), 5e-8);
+  a.add_number("delta-rate", "m/s", "imposed tangential displacement delta_t = c t (Table 5.5)",
+               NumberRange::positive(), 5e-8);
   a.add_choice("sliding", "force of a spot after it slid: held at F_s, or eq. 5.16 with the current delta_t",
                {"held", "current"}, "held");
   a.add_number("bem-tolerance", "-", "BEM relative tolerance", NumberRange::open(0.0, 1.0), 1e-8);
@@ -163,8 +171,10 @@ Report compute_surface_contact(const Arguments& a) {
   out.add("solve_time", seconds, "s", "wall time of the solve");
   for (const auto& w : r.warnings) out.add_warning(w);
   write_fields(a, r, out);
-  if (!r.friction.curve.empty()) out.add_series("curve", curve_json(r.friction), "F_t = F_stick + F_slip against t and delta_t");
-  if (a.flag("spots") && !r.spots.empty()) out.add_series("spot_table", spot_table(r), "per-spot results (Fig. 5.18-5.19)");
+  if (!r.friction.curve.empty())
+    out.add_series("curve", curve_json(r.friction), "F_t = F_stick + F_slip against t and delta_t");
+  if (a.flag("spots") && !r.spots.empty())
+    out.add_series("spot_table", spot_table(r), "per-spot results (Fig. 5.18-5.19)");
   return out;
 }
 

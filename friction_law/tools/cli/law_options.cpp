@@ -46,13 +46,16 @@ std::string evaluation_failure(const runtime::Law& law, const runtime::Evaluatio
   const std::string where = law.header().name.empty() ? std::string() : " of law '" + law.header().name + "'";
   if (e.status == runtime::Status::out_of_range) {
     if (!b.p_n.contains(p))
-      return "invalid --p = " + number_text(p) + ": outside the validity box" + where + ", p_n in " + interval_text(b.p_n, "Pa") + " (policy error)";
+      return "invalid --p = " + number_text(p) + ": outside the validity box" + where + ", p_n in " +
+             interval_text(b.p_n, "Pa") + " (policy error)";
     if (!b.R_a.contains(ra))
-      return "invalid --Ra = " + number_text(ra) + ": outside the validity box" + where + ", R_a in " + interval_text(b.R_a, "m") + " (policy error)";
-    return "invalid --E = " + number_text(E) + ": outside the validity box" + where + ", E in " + interval_text(b.E, "Pa") + " (policy error)";
+      return "invalid --Ra = " + number_text(ra) + ": outside the validity box" + where + ", R_a in " +
+             interval_text(b.R_a, "m") + " (policy error)";
+    return "invalid --E = " + number_text(E) + ": outside the validity box" + where + ", E in " +
+           interval_text(b.E, "Pa") + " (policy error)";
   }
-  return "the law gave no finite value at p_n = " + number_text(p) + " Pa, R_a = " + number_text(ra) + " m, E = " +
-         number_text(E) + " Pa (" + runtime::status_name(e.status) + ")";
+  return "the law gave no finite value at p_n = " + number_text(p) + " Pa, R_a = " + number_text(ra) +
+         " m, E = " + number_text(E) + " Pa (" + runtime::status_name(e.status) + ")";
 }
 
 } // namespace friction_law::cli

@@ -17,8 +17,7 @@ int main(int argc, char** argv) {
   const double R_a = std::strtod(argv[2], nullptr), E = std::strtod(argv[3], nullptr);
   for (int i = 4; i < argc; ++i) {
     friction_law_evaluation e;
-    if (friction_law_evaluate(law, std::strtod(argv[i], nullptr), R_a, E, FRICTION_LAW_POLICY_DEFAULT, &e,
-                              nullptr) < 0)
+    if (friction_law_evaluate(law, std::strtod(argv[i], nullptr), R_a, E, FRICTION_LAW_POLICY_DEFAULT, &e, nullptr) < 0)
       return std::fprintf(stderr, "%s\n", friction_law_status_name(e.status)), 1;
     std::printf("%.17g %.17g %.17g\n", e.mu_s, e.tau_s, e.delta_l);
   }

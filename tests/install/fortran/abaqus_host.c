@@ -6,8 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-typedef void sitefr_t(const double*, const double*, const double*, const double*, const double*, double*,
-                      double*, int*);
+typedef void sitefr_t(const double*, const double*, const double*, const double*, const double*, double*, double*,
+                      int*);
 
 int main(int argc, char** argv) {
   if (argc != 7) return fprintf(stderr, "usage: abaqus_host LIBUSER p R_a E dgam_stick dgam_slip\n"), 2;

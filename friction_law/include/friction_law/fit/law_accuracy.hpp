@@ -10,12 +10,12 @@
 namespace friction_law::fit {
 
 struct LawPoint3 {
-  double pressure, roughness, modulus;  // p_n [Pa], R_a [m], E [Pa]
+  double pressure, roughness, modulus; // p_n [Pa], R_a [m], E [Pa]
 };
 
 struct DirectValues {
-  double shear_strength;         // τ_s = F_s/A_n [Pa], mean over the configuration's surfaces
-  double limiting_displacement;  // δ_l [m]
+  double shear_strength;        // τ_s = F_s/A_n [Pa], mean over the configuration's surfaces
+  double limiting_displacement; // δ_l [m]
 };
 
 // The direct model at one point: the configuration's contact model on its surfaces_per_point
@@ -39,8 +39,8 @@ runtime::Law table_from_model(const SweepConfig& config, std::size_t nodes_per_a
 runtime::Law power_law_from_model(const SweepConfig& config, std::size_t nodes_per_axis, int threads);
 
 struct ErrorStatistics {
-  double median, p95, max;  // of |law/direct − 1|
-  std::size_t points;       // points with direct > 0
+  double median, p95, max; // of |law/direct − 1|
+  std::size_t points;      // points with direct > 0
 };
 
 // Errors of the scalar path (Law::evaluate) and of the SIMD batch path an explicit solver takes

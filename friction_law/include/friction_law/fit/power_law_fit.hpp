@@ -13,14 +13,14 @@ namespace friction_law::fit {
 enum class FittedQuantity { friction_force, limiting_displacement, shear_strength };
 
 struct PowerLawFitResult {
-  double coefficient = 0.0;                 // C in SI units
-  std::array<double, 3> exponents{};        // a (p_n), b (R_a), c (E)
-  std::array<bool, 3> fitted{};             // which exponents were free
-  double r_squared = 0.0;                   // of log y
-  double rms_relative_error = 0.0;          // of y_fit/y − 1
+  double coefficient = 0.0;          // C in SI units
+  std::array<double, 3> exponents{}; // a (p_n), b (R_a), c (E)
+  std::array<bool, 3> fitted{};      // which exponents were free
+  double r_squared = 0.0;            // of log y
+  double rms_relative_error = 0.0;   // of y_fit/y − 1
   double max_relative_error = 0.0;
-  std::size_t points = 0;                   // rows used
-  std::size_t excluded = 0;                 // rows with y <= 0 (immediate sliding), left out
+  std::size_t points = 0;   // rows used
+  std::size_t excluded = 0; // rows with y <= 0 (immediate sliding), left out
 };
 
 // Throws InputError when fewer usable rows than free parameters + 1 remain or the variables do

@@ -20,18 +20,18 @@ std::vector<std::string> sweep_model_names();
 
 struct SweepOptions {
   std::string results_path;
-  int threads = 0;                         // 0: all hardware threads
-  int rank = 0, ranks = 1;                 // this process runs the tasks with index % ranks == rank
-  std::size_t stop_after = 0;              // run at most this many new tasks (0: all)
-  const std::atomic<bool>* stop = nullptr; // set to finish the running tasks and return
-  std::function<void(const std::string&)> progress;  // progress lines (with ETA); may be empty
+  int threads = 0;                                  // 0: all hardware threads
+  int rank = 0, ranks = 1;                          // this process runs the tasks with index % ranks == rank
+  std::size_t stop_after = 0;                       // run at most this many new tasks (0: all)
+  const std::atomic<bool>* stop = nullptr;          // set to finish the running tasks and return
+  std::function<void(const std::string&)> progress; // progress lines (with ETA); may be empty
 };
 
 struct SweepSummary {
-  std::size_t tasks;         // tasks of this rank
-  std::size_t already_done;  // found in the results file
-  std::size_t ran;           // finished in this call
-  std::size_t remaining;     // still to do (interrupted or stop_after)
+  std::size_t tasks;        // tasks of this rank
+  std::size_t already_done; // found in the results file
+  std::size_t ran;          // finished in this call
+  std::size_t remaining;    // still to do (interrupted or stop_after)
 };
 
 SweepSummary run_sweep(const SweepConfig& config, const SweepOptions& options);

@@ -10,20 +10,20 @@
 namespace friction_law::fit {
 
 struct SweepRow {
-  std::size_t index;  // task index
+  std::size_t index; // task index
   std::size_t point;
   int sample;
   std::uint64_t seed;
-  double pressure;       // p_n [Pa]
-  double roughness;      // R_a [m], requested
-  double modulus;        // E [Pa]
-  double friction_force; // F_s [N]
-  double limiting_displacement;  // δ_l [m]
-  double coefficient;    // μ_s = F_s / (p_n A_n)
-  double shear_strength; // τ_s = F_s / A_n [Pa]
-  double real_area;      // A_r [m²]
-  double area_fraction;  // A_r / A_n
-  double seconds;        // wall time of the task
+  double pressure;              // p_n [Pa]
+  double roughness;             // R_a [m], requested
+  double modulus;               // E [Pa]
+  double friction_force;        // F_s [N]
+  double limiting_displacement; // δ_l [m]
+  double coefficient;           // μ_s = F_s / (p_n A_n)
+  double shear_strength;        // τ_s = F_s / A_n [Pa]
+  double real_area;             // A_r [m²]
+  double area_fraction;         // A_r / A_n
+  double seconds;               // wall time of the task
   // Whether the contact model's assumptions hold for F_s (and μ_s, τ_s) and for δ_l
   // (model/contact_validity.hpp); fit leaves invalid rows out only when told.
   bool friction_force_valid = true;
@@ -42,7 +42,7 @@ std::vector<SweepRow> read_sweep_results(const std::string& path);
 class SweepResultsWriter {
 public:
   explicit SweepResultsWriter(const std::string& path);
-  void append(const SweepRow& row);  // not thread-safe: the caller serialises
+  void append(const SweepRow& row); // not thread-safe: the caller serialises
 
 private:
   std::string path_;
@@ -50,6 +50,5 @@ private:
 
 // Rewrites the file with only its complete rows (temp file + rename), dropping a torn last line.
 void repair_sweep_results(const std::string& path);
-
 
 } // namespace friction_law::fit

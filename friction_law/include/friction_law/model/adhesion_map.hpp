@@ -18,11 +18,11 @@
 
 namespace friction_law::model {
 
-inline constexpr double dugdale_range_factor = 0.97;  // h0 = 0.97 z0 (same separation energy as L-J)
-inline constexpr double maugis_tabor_ratio = 1.16;    // λ = 1.16 μ_T, eq. 4.11
-inline constexpr double map_lambda_dmt = 0.1;         // below: DMT or rigid
-inline constexpr double map_lambda_jkr = 5.0;         // above: JKR
-inline constexpr double map_radius_tolerance = 0.05;  // "negligible" = changes a or δ by < 5 %
+inline constexpr double dugdale_range_factor = 0.97; // h0 = 0.97 z0 (same separation energy as L-J)
+inline constexpr double maugis_tabor_ratio = 1.16;   // λ = 1.16 μ_T, eq. 4.11
+inline constexpr double map_lambda_dmt = 0.1;        // below: DMT or rigid
+inline constexpr double map_lambda_jkr = 5.0;        // above: JKR
+inline constexpr double map_radius_tolerance = 0.05; // "negligible" = changes a or δ by < 5 %
 
 // E* of an elastic body (E, ν) pressed on a rigid flat: E/(1 − ν²).
 double effective_modulus_rigid_flat(double youngs_modulus, double poisson_ratio);
@@ -40,9 +40,8 @@ double maugis_parameter_from_dugdale_stress(double dugdale_stress, double radius
 // F̄ = F_n / (π W12 R), eq. 4.12.
 double normalised_load(double normal_force, double work_of_adhesion, double radius);
 
-
 enum class AdhesionRegime { rigid_bradley, dmt, maugis_dugdale, jkr, hertz };
-std::string_view regime_name(AdhesionRegime regime);  // "rigid (Bradley)", "DMT", ...
+std::string_view regime_name(AdhesionRegime regime); // "rigid (Bradley)", "DMT", ...
 
 // F̄_H(λ), the load above which the contact is Hertzian (see the boundaries above).
 double hertz_boundary_load(double lambda);
@@ -51,17 +50,17 @@ double elastic_indentation_ratio(double lambda, double normalised_load);
 AdhesionRegime classify_adhesion_regime(double lambda, double normalised_load);
 
 struct AdhesionMapPoint {
-  double effective_modulus;  // E* [Pa]
-  double mu_T;               // Tabor parameter
-  double lambda;             // Maugis parameter
-  double F_bar;              // normalised load
-  double F_pull_off_JKR;     // [N]
-  double F_pull_off_DMT;     // [N]
+  double effective_modulus; // E* [Pa]
+  double mu_T;              // Tabor parameter
+  double lambda;            // Maugis parameter
+  double F_bar;             // normalised load
+  double F_pull_off_JKR;    // [N]
+  double F_pull_off_DMT;    // [N]
   AdhesionRegime regime;
 };
 
 // A rubber sphere (E, ν) of radius R on a rigid flat under F_n >= 0.
-AdhesionMapPoint locate_on_adhesion_map(double radius, double normal_force, double youngs_modulus,
-                                        double poisson_ratio, double work_of_adhesion, double z0);
+AdhesionMapPoint locate_on_adhesion_map(double radius, double normal_force, double youngs_modulus, double poisson_ratio,
+                                        double work_of_adhesion, double z0);
 
 } // namespace friction_law::model

@@ -44,18 +44,18 @@ struct SolverOptions {
 };
 
 struct StaticFriction {
-  bool sliding_at_start;       // eq. 4.61 has no positive root: the layer yields at once (F_s = 0)
-  double t_max;                // [s]
-  double static_friction_force;// F_s [N]
+  bool sliding_at_start;              // eq. 4.61 has no positive root: the layer yields at once (F_s = 0)
+  double t_max;                       // [s]
+  double static_friction_force;       // F_s [N]
   double static_friction_coefficient; // μ_s = F_s / (F_n + F_a) (eq. 4.58, 4.49)
-  double limiting_displacement;// δ_l [m], eq. 4.59
-  double contact_radius;       // a_v or, with adhesion, a_cv at t_max [m]
-  double peak_pressure;        // p_v(0) or p_e(0) at t_max [Pa]
-  double mean_shear_strength;  // τ_mean = F_s / (π a²) [Pa], eq. 4.58
-  double total_normal_load;    // F_n + F_a [N]
-  double adhesion_force;       // F_a = F_n1 − F_n [N]
-  double relative_residual;    // |lhs − rhs| / lhs of eq. 4.61 at t_max
-  int iterations;              // root-finder function evaluations after bracketing
+  double limiting_displacement;       // δ_l [m], eq. 4.59
+  double contact_radius;              // a_v or, with adhesion, a_cv at t_max [m]
+  double peak_pressure;               // p_v(0) or p_e(0) at t_max [Pa]
+  double mean_shear_strength;         // τ_mean = F_s / (π a²) [Pa], eq. 4.58
+  double total_normal_load;           // F_n + F_a [N]
+  double adhesion_force;              // F_a = F_n1 − F_n [N]
+  double relative_residual;           // |lhs − rhs| / lhs of eq. 4.61 at t_max
+  int iterations;                     // root-finder function evaluations after bracketing
 };
 
 void validate(const AsperityInputs& inputs);

@@ -26,7 +26,7 @@
 namespace friction_law::model {
 
 struct BemOptions {
-  bool periodic = true;  // periodic kernel E*|q|/2, or non-periodic DC-FFT with zero padding
+  bool periodic = true; // periodic kernel E*|q|/2, or non-periodic DC-FFT with zero padding
   // Convergence: residual <= relative_tolerance, where
   //   residual = max over cells of v_i / (max h − min h),
   //   v_i = |g_i| where p_i > 0 (contact cells must touch the flat),
@@ -34,26 +34,26 @@ struct BemOptions {
   // p ≥ 0 and the load (or flat position) hold exactly at every iteration, so this measures the
   // whole Karush–Kuhn–Tucker violation in units of the surface's height range.
   double relative_tolerance = 1e-8;
-  int max_iterations = 10000;  // conjugate-gradient iterations per solve, >= 1
+  int max_iterations = 10000; // conjugate-gradient iterations per solve, >= 1
 };
 
 struct BemSolution {
   std::size_t nx = 0, ny = 0;
   double dx = 0.0, dy = 0.0;
-  std::vector<double> pressure;  // p ≥ 0 [Pa] per cell, row-major like HeightMap
+  std::vector<double> pressure; // p ≥ 0 [Pa] per cell, row-major like HeightMap
   // g ≥ 0 [m] per cell: exactly 0 on contact cells (p > 0); elsewhere max(0, z_f − h + u). The
   // values clipped this way are below relative_tolerance·(max h − min h).
   std::vector<double> gap;
-  double total_load = 0.0;     // Σ p dx dy [N]
-  double approach = 0.0;       // δ = max(h) − z_f [m] (see the conventions above)
-  double mean_gap = 0.0;       // mean of gap over all cells [m]
-  double contact_area = 0.0;   // (cells with p > 0) × dx dy [m²]
-  double area_fraction = 0.0;  // contact_area / (nx dx · ny dy)
-  double max_pressure = 0.0;   // [Pa]
-  int iterations = 0;          // conjugate-gradient iterations (summed over the root search of
-                               // a non-periodic mean-gap solve)
-  double residual = 0.0;       // final residual as defined in BemOptions
-  bool converged = false;      // always true in a returned solution (failures throw)
+  double total_load = 0.0;    // Σ p dx dy [N]
+  double approach = 0.0;      // δ = max(h) − z_f [m] (see the conventions above)
+  double mean_gap = 0.0;      // mean of gap over all cells [m]
+  double contact_area = 0.0;  // (cells with p > 0) × dx dy [m²]
+  double area_fraction = 0.0; // contact_area / (nx dx · ny dy)
+  double max_pressure = 0.0;  // [Pa]
+  int iterations = 0;         // conjugate-gradient iterations (summed over the root search of
+                              // a non-periodic mean-gap solve)
+  double residual = 0.0;      // final residual as defined in BemOptions
+  bool converged = false;     // always true in a returned solution (failures throw)
 };
 
 namespace detail {

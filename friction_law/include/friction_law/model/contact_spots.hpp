@@ -27,26 +27,26 @@ struct SpotOptions {
 
 // One connected region above the threshold, with its first and second moments of area.
 struct SpotMoments {
-  std::size_t cells = 0;      // grid cells in the spot
-  double area = 0.0;          // cells · dx · dy [m²]
-  double excess = 0.0;        // Σ (field − threshold) dx dy: the overlap volume [m³] or the load [N]
-  double peak = 0.0;          // largest field − threshold in the spot
-  double centroid_x = 0.0;    // area centroid [m], in [0, nx dx) for periodic maps
-  double centroid_y = 0.0;    // [m]
-  double variance_x = 0.0;    // ⟨(x − x̄)²⟩ over the area, including each cell's own dx²/12 [m²]
-  double variance_y = 0.0;    // [m²]
-  bool wraps = false;         // periodic only: the spot reaches itself across the map (percolates)
+  std::size_t cells = 0;   // grid cells in the spot
+  double area = 0.0;       // cells · dx · dy [m²]
+  double excess = 0.0;     // Σ (field − threshold) dx dy: the overlap volume [m³] or the load [N]
+  double peak = 0.0;       // largest field − threshold in the spot
+  double centroid_x = 0.0; // area centroid [m], in [0, nx dx) for periodic maps
+  double centroid_y = 0.0; // [m]
+  double variance_x = 0.0; // ⟨(x − x̄)²⟩ over the area, including each cell's own dx²/12 [m²]
+  double variance_y = 0.0; // [m²]
+  bool wraps = false;      // periodic only: the spot reaches itself across the map (percolates)
 };
 
 struct SpotField {
-  std::size_t nx, ny;   // grid points, row-major with x fastest (HeightMap layout)
-  double dx, dy;        // spacing [m]
+  std::size_t nx, ny; // grid points, row-major with x fastest (HeightMap layout)
+  double dx, dy;      // spacing [m]
   std::span<const double> values;
 };
 
 struct SpotLabelling {
-  std::vector<SpotMoments> spots;  // ordered by the first cell met in row-major order
-  std::vector<int> labels;         // per cell: spot index, or −1 outside every spot
+  std::vector<SpotMoments> spots; // ordered by the first cell met in row-major order
+  std::vector<int> labels;        // per cell: spot index, or −1 outside every spot
 };
 
 // Spots where values > threshold. Throws InputError for an inconsistent field (size mismatch,

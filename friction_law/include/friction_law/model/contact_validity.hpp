@@ -17,12 +17,12 @@
 namespace friction_law::model {
 
 struct ContactValidity {
-  bool friction_force = true;          // F_s, μ_s, τ_s within the model's assumptions
-  bool limiting_displacement = true;   // δ_l within them
-  double sliding_area_fraction = 0.0;  // Σ multiplicity · π a(t_s)² / A_n
-  double largest_spot_fraction = 0.0;  // largest spot's area / A_n (deterministic: its overlap area)
-  double creep_area_cap = 1.0;         // factor on the spots' F_s that kept their creep within A_n (< 1: full contact)
-  std::vector<std::string> limits;     // the assumptions left, in words; empty when valid
+  bool friction_force = true;         // F_s, μ_s, τ_s within the model's assumptions
+  bool limiting_displacement = true;  // δ_l within them
+  double sliding_area_fraction = 0.0; // Σ multiplicity · π a(t_s)² / A_n
+  double largest_spot_fraction = 0.0; // largest spot's area / A_n (deterministic: its overlap area)
+  double creep_area_cap = 1.0;        // factor on the spots' F_s that kept their creep within A_n (< 1: full contact)
+  std::vector<std::string> limits;    // the assumptions left, in words; empty when valid
   bool valid() const noexcept { return friction_force && limiting_displacement; }
 };
 
@@ -30,10 +30,10 @@ struct ContactValidity {
 inline constexpr double spanning_spot_fraction = 0.2;
 
 struct ValidityInputs {
-  double nominal_area;           // A_n [m²]
-  double sliding_area;           // Σ multiplicity · π a(t_s)² [m²]
-  double largest_spot_area;      // [m²]
-  bool past_load_maximum;        // deterministic: one percolated spot carries the load
+  double nominal_area;      // A_n [m²]
+  double sliding_area;      // Σ multiplicity · π a(t_s)² [m²]
+  double largest_spot_area; // [m²]
+  bool past_load_maximum;   // deterministic: one percolated spot carries the load
 };
 
 ContactValidity assess_validity(const ValidityInputs& inputs);

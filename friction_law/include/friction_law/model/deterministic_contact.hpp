@@ -31,21 +31,21 @@
 namespace friction_law::model {
 
 struct EquivalentAsperity {
-  std::size_t cells;          // grid cells of the spot
-  double overlap_area;        // A_asp: area of the spot at the cut [m²]
-  double volume;              // V_asp: overlap volume above the cut [m³]
-  double ellipticity;         // λ = L_y / L_x [-]
-  double radius_x;            // R_x, eq. A.1 [m]
-  double radius_y;            // R_y, eq. A.2 [m]
-  double equivalent_radius;   // R = sqrt(R_x R_y) [m]
-  double height;              // z of eq. A.3, from the mean plane [m]
-  double indentation;         // δ = z − d [m]
-  double load;                // F [N]
-  double contact_radius;      // Hertz a = sqrt(R δ) [m]
-  double contact_area;        // π a² [m²]
-  double peak_pressure;       // p0 [Pa]
-  double centroid_x, centroid_y;  // [m]
-  bool wraps;                 // periodic maps: the spot percolates round the map
+  std::size_t cells;             // grid cells of the spot
+  double overlap_area;           // A_asp: area of the spot at the cut [m²]
+  double volume;                 // V_asp: overlap volume above the cut [m³]
+  double ellipticity;            // λ = L_y / L_x [-]
+  double radius_x;               // R_x, eq. A.1 [m]
+  double radius_y;               // R_y, eq. A.2 [m]
+  double equivalent_radius;      // R = sqrt(R_x R_y) [m]
+  double height;                 // z of eq. A.3, from the mean plane [m]
+  double indentation;            // δ = z − d [m]
+  double load;                   // F [N]
+  double contact_radius;         // Hertz a = sqrt(R δ) [m]
+  double contact_area;           // π a² [m²]
+  double peak_pressure;          // p0 [Pa]
+  double centroid_x, centroid_y; // [m]
+  bool wraps;                    // periodic maps: the spot percolates round the map
 };
 
 // Eq. A.1–A.3 and Hertz for one spot cut at separation d (relative to the map's mean plane),
@@ -53,14 +53,14 @@ struct EquivalentAsperity {
 EquivalentAsperity equivalent_asperity(const SpotMoments& spot, double separation, double compliance);
 
 struct DeterministicContact {
-  double separation;          // d from the mean plane of the map [m]
-  double load;                // Σ F [N]
-  double real_area;           // Σ π a² [m²]
-  double overlap_area;        // Σ A_asp [m²]
-  double nominal_area;        // map area nx dx ny dy [m²]
-  double area_fraction;       // real_area / nominal_area
-  double peak_pressure;       // largest p0 [Pa]
-  int iterations;             // load evaluations used to find d (0 at a given separation)
+  double separation;    // d from the mean plane of the map [m]
+  double load;          // Σ F [N]
+  double real_area;     // Σ π a² [m²]
+  double overlap_area;  // Σ A_asp [m²]
+  double nominal_area;  // map area nx dx ny dy [m²]
+  double area_fraction; // real_area / nominal_area
+  double peak_pressure; // largest p0 [Pa]
+  int iterations;       // load evaluations used to find d (0 at a given separation)
   // Under load only: the largest load met on the way down (scan points below the requested load),
   // and whether the load fell below 95 % of it before the flat carried the requested load or one
   // spot covers more than a fifth of the map in overlap. Merging makes the equivalent-asperity
@@ -69,12 +69,12 @@ struct DeterministicContact {
   double scan_peak_load = 0.0;
   bool passed_load_maximum = false;
   std::vector<EquivalentAsperity> asperities;
-  std::vector<int> labels;    // spot index per cell (−1 outside), HeightMap layout
+  std::vector<int> labels; // spot index per cell (−1 outside), HeightMap layout
 };
 
 // The contact at separation d from the mean plane.
-DeterministicContact deterministic_contact_at_separation(const HeightMap& surface, double separation,
-                                                         double compliance, const SpotOptions& options = {});
+DeterministicContact deterministic_contact_at_separation(const HeightMap& surface, double separation, double compliance,
+                                                         const SpotOptions& options = {});
 
 // The contact that carries `load` [N] (> 0): the largest separation at which the flat, lowered
 // from the highest point of the map, carries it. Throws InputError for a bad load or compliance,

@@ -29,9 +29,9 @@
 namespace friction_law::model {
 
 struct FrictionSpot {
-  double radius;              // R [m]
-  double normal_load;         // F_n [N]
-  double multiplicity = 1.0;  // number of identical spots (summit classes of the statistical model)
+  double radius;             // R [m]
+  double normal_load;        // F_n [N]
+  double multiplicity = 1.0; // number of identical spots (summit classes of the statistical model)
 };
 
 enum class SlidingSpotLoad { held_at_sliding, current_displacement };
@@ -39,10 +39,10 @@ enum class SlidingSpotLoad { held_at_sliding, current_displacement };
 struct MultiAsperityFrictionInputs {
   ViscoelasticMaterial material = ViscoelasticMaterial::standard_linear_solid(6.4e7, 2.3e8, 1.5e9);
   double poisson_ratio = 0.5;
-  InterfacialLayer layer{5e-8, 1e7, 1e6};       // Table 5.5
-  double displacement_rate = 5e-8;              // c [m/s], δ_t = c t (Table 5.5)
+  InterfacialLayer layer{5e-8, 1e7, 1e6}; // Table 5.5
+  double displacement_rate = 5e-8;        // c [m/s], δ_t = c t (Table 5.5)
   SlidingSpotLoad sliding = SlidingSpotLoad::held_at_sliding;
-  int curve_points = 60;                        // points of F_t(t) from 0 to t_lg (0 = none)
+  int curve_points = 60; // points of F_t(t) from 0 to t_lg (0 = none)
 };
 
 struct SpotFriction {
@@ -66,12 +66,12 @@ struct MultiAsperityCurvePoint {
 
 struct MultiAsperityFriction {
   std::vector<SpotFriction> spots;
-  double total_normal_load;          // Σ multiplicity · F_n [N]
-  double static_friction_force;      // F_st,max [N]
-  double static_friction_coefficient;// μ_s [-]
-  double limiting_displacement;      // δ_lg [m]
-  double sliding_time;               // t_lg [s]
-  double peak_tangential_load;       // max of the curve and F_st,max (eq. 5.17 overshoots F_s by up to ~4 %) [N]
+  double total_normal_load;           // Σ multiplicity · F_n [N]
+  double static_friction_force;       // F_st,max [N]
+  double static_friction_coefficient; // μ_s [-]
+  double limiting_displacement;       // δ_lg [m]
+  double sliding_time;                // t_lg [s]
+  double peak_tangential_load;        // max of the curve and F_st,max (eq. 5.17 overshoots F_s by up to ~4 %) [N]
   std::vector<MultiAsperityCurvePoint> curve;
 };
 

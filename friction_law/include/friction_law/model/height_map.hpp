@@ -27,8 +27,8 @@ public:
   std::size_t size() const noexcept { return z_.size(); }
   double dx() const noexcept { return dx_; }
   double dy() const noexcept { return dy_; }
-  double length_x() const noexcept { return static_cast<double>(nx_) * dx_; }  // nx·dx [m]
-  double length_y() const noexcept { return static_cast<double>(ny_) * dy_; }  // ny·dy [m]
+  double length_x() const noexcept { return static_cast<double>(nx_) * dx_; } // nx·dx [m]
+  double length_y() const noexcept { return static_cast<double>(ny_) * dy_; } // ny·dy [m]
 
   double operator()(std::size_t i, std::size_t j) const noexcept { return z_[j * nx_ + i]; }
   double& operator()(std::size_t i, std::size_t j) noexcept { return z_[j * nx_ + i]; }

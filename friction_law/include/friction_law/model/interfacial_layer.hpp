@@ -5,9 +5,9 @@
 namespace friction_law::model {
 
 struct InterfacialLayer {
-  double thickness;      // h [m]
-  double shear_modulus;  // g3 [Pa], spring of the Maxwell model
-  double viscosity;      // η2 [Pa s], dashpot of the Maxwell model
+  double thickness;     // h [m]
+  double shear_modulus; // g3 [Pa], spring of the Maxwell model
+  double viscosity;     // η2 [Pa s], dashpot of the Maxwell model
 };
 
 void validate(const InterfacialLayer& layer);

@@ -11,7 +11,7 @@ namespace friction_law::model {
 struct NnlsResult {
   Eigen::VectorXd x;
   std::size_t iterations = 0;
-  bool converged = false;  // false only if the iteration limit (3 × columns) was hit
+  bool converged = false; // false only if the iteration limit (3 × columns) was hit
 };
 
 // Throws InputError for mismatched sizes or non-finite entries.

@@ -9,8 +9,8 @@
 
 namespace friction_law::model {
 
-double elastic_shear_compliance(double shear_modulus);                                       // 1/G
-double load_controlled_shear_compliance(const ViscoelasticMaterial& material, double t);      // 2 φ(t)
+double elastic_shear_compliance(double shear_modulus);                                           // 1/G
+double load_controlled_shear_compliance(const ViscoelasticMaterial& material, double t);         // 2 φ(t)
 double displacement_controlled_shear_compliance(const ViscoelasticMaterial& material, double t); // 2/ψ(t)
 
 // Stick radius c = a (1 − F_t/limit)^{1/3} (eq. 4.34, 4.42); requires 0 <= F_t <= limit.
@@ -27,8 +27,8 @@ double partial_slip(double r, double contact_radius, double stick_radius, double
                     double poisson_ratio);
 
 // Tangential displacement δ_t (eq. 4.36, 4.44): 3 limit C (2−ν)/(16 a) [1 − (1 − F_t/limit)^{2/3}].
-double tangential_displacement(double contact_radius, double tangential_load, double limit,
-                               double shear_compliance, double poisson_ratio);
+double tangential_displacement(double contact_radius, double tangential_load, double limit, double shear_compliance,
+                               double poisson_ratio);
 
 // Initial (no-slip) compliance dδ_t/dF_t = C (2−ν)/(8 a) (eq. 4.30).
 double initial_tangential_compliance(double contact_radius, double shear_compliance, double poisson_ratio);

@@ -12,17 +12,17 @@
 namespace friction_law::model {
 
 struct PressureSpot {
-  SpotMoments moments;     // area, load (= excess), centroid, second moments
-  double load;             // Σ p dA [N]
-  double contact_area;     // A [m²]
-  double contact_radius;   // a = sqrt(A/π) [m]
-  double equivalent_radius;// R = 8 a³ / (3 F φ) [m]
-  double peak_pressure;    // largest p in the spot [Pa]
+  SpotMoments moments;      // area, load (= excess), centroid, second moments
+  double load;              // Σ p dA [N]
+  double contact_area;      // A [m²]
+  double contact_radius;    // a = sqrt(A/π) [m]
+  double equivalent_radius; // R = 8 a³ / (3 F φ) [m]
+  double peak_pressure;     // largest p in the spot [Pa]
 };
 
 struct PressureSpots {
   std::vector<PressureSpot> spots;
-  std::vector<int> labels;  // spot index per cell, −1 outside the contact set
+  std::vector<int> labels; // spot index per cell, −1 outside the contact set
 };
 
 // Spots of a pressure field [Pa] with the creep compliance φ [1/Pa] that the solution used

@@ -19,17 +19,17 @@ struct PronyFitOptions {
   // between its points only roughly (one SLS on 0.25–180 s: 0.1 % of ψ(0) RMS with 8 points, 0.6 %
   // with 4), hence the densest grid the material class allows as default.
   std::size_t branches = max_kelvin_branches;
-  double tau_min = 0.0;      // shortest ρ [s]; 0: the first sample spacing in the window
-  double tau_max = 0.0;      // longest ρ [s]; 0: the time span of the window
-  double t_max = std::numeric_limits<double>::infinity();  // fit window 0 <= t <= t_max [s]
+  double tau_min = 0.0;                                   // shortest ρ [s]; 0: the first sample spacing in the window
+  double tau_max = 0.0;                                   // longest ρ [s]; 0: the time span of the window
+  double t_max = std::numeric_limits<double>::infinity(); // fit window 0 <= t <= t_max [s]
   FitWeighting weighting = FitWeighting::uniform;
-  std::vector<double> weights;  // optional per-sample weights, as in RelaxationFitOptions
+  std::vector<double> weights; // optional per-sample weights, as in RelaxationFitOptions
 };
 
 struct PronyFit {
-  double relaxed_modulus = 0.0;          // E∞ [Pa]
-  std::vector<MaxwellBranch> branches;   // only those with E_k > 0 (NNLS sets the others to zero)
-  double rms_residual = 0.0;             // [Pa], weighted as in SlsFit
+  double relaxed_modulus = 0.0;        // E∞ [Pa]
+  std::vector<MaxwellBranch> branches; // only those with E_k > 0 (NNLS sets the others to zero)
+  double rms_residual = 0.0;           // [Pa], weighted as in SlsFit
   double relative_rms = 0.0;
   double r_squared = 0.0;
   std::size_t points_used = 0;

@@ -16,10 +16,10 @@
 namespace friction_law::model {
 
 struct SummitPrediction {
-  double density;         // η [1/m²]
-  double mean_curvature;  // [1/m]
-  double mean_height;     // s_a [m]
-  double sigma;           // σ_s [m]
+  double density;        // η [1/m²]
+  double mean_curvature; // [1/m]
+  double mean_height;    // s_a [m]
+  double sigma;          // σ_s [m]
 };
 
 // Throws InputError unless m0, m2, m4 > 0 and α > 0.8968.

@@ -22,8 +22,8 @@
 namespace friction_law::model {
 
 struct RelaxationCurve {
-  std::vector<double> time;     // t [s], strictly increasing, >= 0
-  std::vector<double> modulus;  // ψ(t) [Pa], > 0
+  std::vector<double> time;    // t [s], strictly increasing, >= 0
+  std::vector<double> modulus; // ψ(t) [Pa], > 0
   std::size_t size() const noexcept { return time.size(); }
 };
 
@@ -32,7 +32,7 @@ class DataFileError : public std::invalid_argument {
 public:
   DataFileError(std::string file, std::size_t line, const std::string& problem);
   const std::string& file() const noexcept { return file_; }
-  std::size_t line() const noexcept { return line_; }  // 0 when the problem is not on one line
+  std::size_t line() const noexcept { return line_; } // 0 when the problem is not on one line
 
 private:
   std::string file_;

@@ -16,40 +16,40 @@
 namespace friction_law::model {
 
 enum class FitWeighting {
-  uniform,   // least squares in Pa: every sample counts the same
-  relative,  // residuals divided by the measured ψ: least squares in relative error
+  uniform,  // least squares in Pa: every sample counts the same
+  relative, // residuals divided by the measured ψ: least squares in relative error
 };
 
 struct RelaxationFitOptions {
-  double t_max = std::numeric_limits<double>::infinity();  // fit window 0 <= t <= t_max [s]
+  double t_max = std::numeric_limits<double>::infinity(); // fit window 0 <= t <= t_max [s]
   FitWeighting weighting = FitWeighting::uniform;
-  std::vector<double> weights;  // optional per-sample weights (>= 0, same length as the curve); multiply `weighting`
+  std::vector<double> weights; // optional per-sample weights (>= 0, same length as the curve); multiply `weighting`
   std::size_t max_iterations = 500;
-  double xtol = 1e-12;  // GSL step tolerance on the log-parameters
-  double gtol = 1e-14;  // GSL gradient tolerance
+  double xtol = 1e-12; // GSL step tolerance on the log-parameters
+  double gtol = 1e-14; // GSL gradient tolerance
 };
 
 struct SlsFit {
-  double g1 = 0.0;    // [Pa]
-  double g2 = 0.0;    // [Pa]
-  double eta1 = 0.0;  // [Pa s]
+  double g1 = 0.0;   // [Pa]
+  double g2 = 0.0;   // [Pa]
+  double eta1 = 0.0; // [Pa s]
   // First-order standard errors of ln g1, ln g2, ln η1 (= relative standard errors), from the
   // covariance s² (JᵀJ)⁻¹ at the optimum with s² the residual variance per degree of freedom.
   std::array<double, 3> relative_std_error{};
 
-  double rms_residual = 0.0;  // sqrt(Σ w r² / Σ w) [Pa], r = ψ_fit − ψ_data (plain RMS for uniform weights)
-  double relative_rms = 0.0;  // rms_residual / (Σ w ψ_data / Σ w)
-  double r_squared = 0.0;     // 1 − SS_res/SS_tot, both weighted
+  double rms_residual = 0.0; // sqrt(Σ w r² / Σ w) [Pa], r = ψ_fit − ψ_data (plain RMS for uniform weights)
+  double relative_rms = 0.0; // rms_residual / (Σ w ψ_data / Σ w)
+  double r_squared = 0.0;    // 1 − SS_res/SS_tot, both weighted
   std::size_t points_used = 0;
-  double t_first = 0.0, t_last = 0.0;  // time span of the samples inside the window [s]
+  double t_first = 0.0, t_last = 0.0; // time span of the samples inside the window [s]
   std::size_t iterations = 0;
   bool converged = false;
-  std::string status;  // e.g. "converged (small step)", "iteration limit reached"
+  std::string status; // e.g. "converged (small step)", "iteration limit reached"
 
-  double relaxation_time() const noexcept { return eta1 / (g1 + g2); }  // τ of eq. 4.15 [s]
-  double retardation_time() const noexcept { return eta1 / g2; }        // T2 of eq. 4.14 [s]
-  double instantaneous_youngs_modulus() const noexcept { return 1.5 * g1; }  // E = 3/(2φ(0)), ν = 0.5
-  double relaxation_modulus(double t) const;                               // eq. 4.15 with the fitted values
+  double relaxation_time() const noexcept { return eta1 / (g1 + g2); }      // τ of eq. 4.15 [s]
+  double retardation_time() const noexcept { return eta1 / g2; }            // T2 of eq. 4.14 [s]
+  double instantaneous_youngs_modulus() const noexcept { return 1.5 * g1; } // E = 3/(2φ(0)), ν = 0.5
+  double relaxation_modulus(double t) const;                                // eq. 4.15 with the fitted values
   ViscoelasticMaterial material() const;
 };
 

@@ -17,7 +17,7 @@ struct RootResult {
 template <class F>
 RootResult find_bracketed_root(F&& f, double lo, double hi, double f_lo, double f_hi, double relative_tolerance,
                                double absolute_tolerance, int max_iterations = 200) {
-  int side = 0;  // which end was kept last time, for the Illinois halving
+  int side = 0; // which end was kept last time, for the Illinois halving
   double x = hi, fx = f_hi;
   for (int it = 1; it <= max_iterations; ++it) {
     const double width = hi - lo;

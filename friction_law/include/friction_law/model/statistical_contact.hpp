@@ -9,10 +9,10 @@
 namespace friction_law::model {
 
 struct StatisticalSurface {
-  double summit_radius;   // β [m]
-  double summit_density;  // η [1/m²]
-  SummitHeights heights;  // relative to the mean summit height
-  double nominal_area;    // A_n [m²]
+  double summit_radius;  // β [m]
+  double summit_density; // η [1/m²]
+  SummitHeights heights; // relative to the mean summit height
+  double nominal_area;   // A_n [m²]
 };
 
 // Gaussian summit heights truncated at the expected highest of the η A_n summits on the patch.
@@ -21,11 +21,11 @@ StatisticalSurface gaussian_surface(double summit_radius, double summit_density,
 void validate(const StatisticalSurface& surface);
 
 struct StatisticalNormalContact {
-  double separation;     // h [m], from the mean summit height (negative below it)
-  double n_contacts;     // n_c, eq. 5.1 (expected number, may be fractional)
-  double real_area;      // A_r [m²], eq. 5.3
-  double load;           // F_nt [N], eq. 5.4
-  double area_fraction;  // A_r / A_n
+  double separation;    // h [m], from the mean summit height (negative below it)
+  double n_contacts;    // n_c, eq. 5.1 (expected number, may be fractional)
+  double real_area;     // A_r [m²], eq. 5.3
+  double load;          // F_nt [N], eq. 5.4
+  double area_fraction; // A_r / A_n
 };
 
 // Per-summit Hertz load of a summit indented by d at time t: (8/3) β^{1/2} d^{3/2} / φ(t).
@@ -40,7 +40,7 @@ StatisticalNormalContact statistical_contact_at_separation(const StatisticalSurf
 // highest summit) to loads that push the flat below every summit (h < lowest). The load is a
 // monotone function of h; the root is found on log F against log(highest − h).
 StatisticalNormalContact statistical_contact_under_load(const StatisticalSurface& surface,
-                                                        const ViscoelasticMaterial& material, double t,
-                                                        double load, double relative_tolerance = 1e-10);
+                                                        const ViscoelasticMaterial& material, double t, double load,
+                                                        double relative_tolerance = 1e-10);
 
 } // namespace friction_law::model

@@ -16,11 +16,11 @@ namespace friction_law::model {
 
 struct StatisticalFrictionInputs {
   StatisticalSurface surface;
-  ViscoelasticMaterial material;  // bulk, for the summit loads at time t (eq. 5.4)
-  double time;                    // t [s] since the normal load was applied
-  double total_load;              // F_nt [N]
-  double poisson_ratio;           // ν
-  LocalFriction local_friction;   // μ_l(F_n)
+  ViscoelasticMaterial material; // bulk, for the summit loads at time t (eq. 5.4)
+  double time;                   // t [s] since the normal load was applied
+  double total_load;             // F_nt [N]
+  double poisson_ratio;          // ν
+  LocalFriction local_friction;  // μ_l(F_n)
 };
 
 struct TangentialLoadPoint {
@@ -32,11 +32,11 @@ struct TangentialLoadPoint {
 
 struct StatisticalFriction {
   StatisticalNormalContact contact;
-  double static_friction_force;       // F_st,max [N]
-  double static_friction_coefficient; // μ_s = F_st,max / F_nt
-  double limiting_displacement;       // δ_lg [m]
-  std::vector<TangentialLoadPoint> curve;  // F_t(δ_t), Fig. 5.6
-  int summit_nodes;                   // integration nodes (summit classes) used
+  double static_friction_force;           // F_st,max [N]
+  double static_friction_coefficient;     // μ_s = F_st,max / F_nt
+  double limiting_displacement;           // δ_lg [m]
+  std::vector<TangentialLoadPoint> curve; // F_t(δ_t), Fig. 5.6
+  int summit_nodes;                       // integration nodes (summit classes) used
 };
 
 StatisticalFriction solve_statistical_friction(const StatisticalFrictionInputs& inputs, int curve_points = 60);

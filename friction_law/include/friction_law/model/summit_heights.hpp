@@ -10,8 +10,8 @@
 namespace friction_law::model {
 
 struct SummitNode {
-  double indentation;  // z − h [m], > 0
-  double weight;       // probability mass represented by the node [-]
+  double indentation; // z − h [m], > 0
+  double weight;      // probability mass represented by the node [-]
 };
 
 class SummitHeights {
@@ -22,8 +22,8 @@ public:
   // Measured summit heights [m]; shifted internally to zero mean.
   static SummitHeights empirical(std::vector<double> heights);
 
-  double highest() const noexcept { return highest_; }  // [m]
-  double lowest() const noexcept { return lowest_; }    // [m]
+  double highest() const noexcept { return highest_; } // [m]
+  double lowest() const noexcept { return lowest_; }   // [m]
   double standard_deviation() const noexcept { return sigma_; }
   bool is_gaussian() const noexcept { return empirical_.empty(); }
 
@@ -34,7 +34,7 @@ public:
 private:
   SummitHeights() = default;
   double sigma_ = 0.0, highest_ = 0.0, lowest_ = 0.0;
-  std::vector<double> empirical_;  // sorted ascending
+  std::vector<double> empirical_; // sorted ascending
 };
 
 // Normalised height s̄ with N · Q(s̄) = 1: the expected highest of N Gaussian summits (at least 1).

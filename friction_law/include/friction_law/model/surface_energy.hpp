@@ -24,11 +24,11 @@ double work_of_adhesion_young_dupre(double gamma_liquid, double theta);
 
 // γ = γ^LW + 2 √(γ+ γ−) (eq. 3.14 with γ^AB = 2 √(γ+ γ−)), all in J/m².
 struct Liquid {
-  std::string_view name;  // identifier, e.g. "water"; must outlive the Liquid
-  double gamma;           // total surface tension γ_L
-  double gamma_lw;        // Lifshitz–van der Waals component γ_L^LW
-  double gamma_plus;      // electron-acceptor (Lewis acid) parameter γ_L^+
-  double gamma_minus;     // electron-donor (Lewis base) parameter γ_L^−
+  std::string_view name; // identifier, e.g. "water"; must outlive the Liquid
+  double gamma;          // total surface tension γ_L
+  double gamma_lw;       // Lifshitz–van der Waals component γ_L^LW
+  double gamma_plus;     // electron-acceptor (Lewis acid) parameter γ_L^+
+  double gamma_minus;    // electron-donor (Lewis base) parameter γ_L^−
 };
 
 // The six liquids of Table 3.2: water, glycerol, formamide, ethylene-glycol, diiodomethane,
@@ -53,24 +53,24 @@ double equation_of_state_interfacial_energy(double gamma_solid, double gamma_liq
 // ---- Surface tension components (van Oss–Chaudhury–Good), §3.3.2 -------------------------
 
 struct SurfaceEnergyComponents {
-  double gamma_lw = 0.0;     // γ_S^LW
-  double gamma_plus = 0.0;   // γ_S^+
-  double gamma_minus = 0.0;  // γ_S^−
-  double acid_base() const;  // γ_S^AB = 2 √(γ+ γ−)
-  double total() const;      // γ_S = γ^LW + γ^AB, eq. 3.14
+  double gamma_lw = 0.0;    // γ_S^LW
+  double gamma_plus = 0.0;  // γ_S^+
+  double gamma_minus = 0.0; // γ_S^−
+  double acid_base() const; // γ_S^AB = 2 √(γ+ γ−)
+  double total() const;     // γ_S = γ^LW + γ^AB, eq. 3.14
 };
 
 struct ContactAngleMeasurement {
   Liquid liquid;
-  double theta;  // contact angle [rad], in [0, π]
+  double theta; // contact angle [rad], in [0, π]
 };
 
 struct ComponentSolution {
   SurfaceEnergyComponents components;
-  double gamma_ab = 0.0;          // γ_S^AB
-  double gamma_s = 0.0;           // γ_S
-  double condition_number = 0.0;  // 2-norm condition number of the 3×3 system
-  std::vector<std::string> warnings;  // bad triad, ill conditioning, negative square roots
+  double gamma_ab = 0.0;             // γ_S^AB
+  double gamma_s = 0.0;              // γ_S
+  double condition_number = 0.0;     // 2-norm condition number of the 3×3 system
+  std::vector<std::string> warnings; // bad triad, ill conditioning, negative square roots
 };
 
 // Condition numbers above this are reported as ill-conditioned. With the reference liquids the

@@ -16,11 +16,11 @@ namespace friction_law::model {
 
 // R(τx, τy) = Rq² exp(−sqrt((τx/βx)² + (τy/βy)²)); βx = βy is isotropic.
 struct ExponentialSurfaceSpec {
-  std::size_t nx = 256, ny = 256;  // grid points, each in [2, 16384], nx·ny <= 2^26
-  double dx = 1e-6, dy = 1e-6;     // spacing [m]
-  double rq = 1e-6;                // requested R_q [m]; the result has exactly this R_q
-  double beta_x = 1e-5;            // correlation length along x [m] (ACF = 1/e), in (0, nx·dx/2]
-  double beta_y = 1e-5;            // along y [m], in (0, ny·dy/2]
+  std::size_t nx = 256, ny = 256; // grid points, each in [2, 16384], nx·ny <= 2^26
+  double dx = 1e-6, dy = 1e-6;    // spacing [m]
+  double rq = 1e-6;               // requested R_q [m]; the result has exactly this R_q
+  double beta_x = 1e-5;           // correlation length along x [m] (ACF = 1/e), in (0, nx·dx/2]
+  double beta_y = 1e-5;           // along y [m], in (0, ny·dy/2]
   std::uint64_t seed = 1;
 };
 
@@ -34,11 +34,11 @@ HeightMap generate_exponential_surface(const ExponentialSurfaceSpec& spec);
 // zero elsewhere; deterministic amplitudes sqrt(C) with independent uniform random phases.
 struct SelfAffineSurfaceSpec {
   std::size_t nx = 256, ny = 256;
-  double dx = 1e-6, dy = 1e-6;  // [m]
-  double rq = 1e-6;             // [m]
-  double hurst = 0.8;           // Hurst exponent H in (0, 1]
-  double lambda_short = 8e-6;   // short-wavelength cut-off [m], >= 2·max(dx, dy) (Nyquist)
-  double lambda_long = 6.4e-5;  // long-wavelength cut-off [m], in (lambda_short, min(nx·dx, ny·dy)]
+  double dx = 1e-6, dy = 1e-6; // [m]
+  double rq = 1e-6;            // [m]
+  double hurst = 0.8;          // Hurst exponent H in (0, 1]
+  double lambda_short = 8e-6;  // short-wavelength cut-off [m], >= 2·max(dx, dy) (Nyquist)
+  double lambda_long = 6.4e-5; // long-wavelength cut-off [m], in (lambda_short, min(nx·dx, ny·dy)]
   std::uint64_t seed = 1;
 };
 

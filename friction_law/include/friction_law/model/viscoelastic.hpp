@@ -42,15 +42,15 @@ public:
   // ψ(t) [Pa] (eq. 4.15 for the SLS); exact interconversion of the Prony series.
   double relaxation_modulus(double t) const;
 
-  double instantaneous_compliance() const noexcept { return j0_; }  // φ(0) = 1/g1
-  double relaxed_compliance() const noexcept;                        // φ(∞) = (g1+g2)/(g1 g2)
+  double instantaneous_compliance() const noexcept { return j0_; } // φ(0) = 1/g1
+  double relaxed_compliance() const noexcept;                      // φ(∞) = (g1+g2)/(g1 g2)
   // Young's modulus of the instantaneous response, E = 3/(2 φ(0)) (ν = 0.5); 1.5 g1 for the SLS.
   double instantaneous_youngs_modulus() const noexcept { return 1.5 / j0_; }
 
   std::span<const KelvinBranch> kelvin_branches() const noexcept { return {kelvin_.data(), n_}; }
   // The relaxation series equivalent to the creep series (same number of branches).
   std::span<const MaxwellBranch> maxwell_branches() const noexcept { return {maxwell_.data(), n_}; }
-  double relaxed_modulus() const noexcept { return e_inf_; }  // ψ(∞) = 1/φ(∞)
+  double relaxed_modulus() const noexcept { return e_inf_; } // ψ(∞) = 1/φ(∞)
 
   // Same material with every retardation time multiplied by shift_factor (> 0): time–temperature
   // superposition, see wlf.hpp.

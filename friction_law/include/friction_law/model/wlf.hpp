@@ -18,18 +18,18 @@
 
 namespace friction_law::model {
 
-inline constexpr double celsius_to_kelvin_offset = 273.15;  // T[K] = T[°C] + 273.15
+inline constexpr double celsius_to_kelvin_offset = 273.15; // T[K] = T[°C] + 273.15
 
 struct WlfConstants {
-  double c1 = 8.86;   // [-]
-  double c2 = 101.5;  // [K]
+  double c1 = 8.86;  // [-]
+  double c2 = 101.5; // [K]
 };
 
 // Table 3.1 (converted from °C to K): glass transition Tg and WLF reference Tr = Tg + 50 K.
 struct WlfPreset {
   std::string_view name;
-  double glass_transition_temperature;  // Tg [K]
-  double reference_temperature;         // Tr [K]
+  double glass_transition_temperature; // Tg [K]
+  double reference_temperature;        // Tr [K]
 };
 inline constexpr WlfPreset pu80_shore_a{"pu80", -65.4 + celsius_to_kelvin_offset, -15.4 + celsius_to_kelvin_offset};
 inline constexpr WlfPreset pu90_shore_a{"pu90", -45.3 + celsius_to_kelvin_offset, 4.7 + celsius_to_kelvin_offset};
@@ -45,12 +45,12 @@ double wlf_log10_shift(double temperature, double reference_temperature, const W
 bool wlf_in_validity_range(double temperature, double glass_transition_temperature);
 
 struct WlfShift {
-  double log10_aT = 0.0;   // eq. 3.2 at T
-  double log10_aT0 = 0.0;  // eq. 3.4 at T0
-  double q = 0.0;          // eq. 3.5, decades
-  double shift_factor = 1.0;  // a_T / a_T0 = 10^Q: times at T = shift_factor × times at T0
-  bool temperature_in_range = true;              // T within Tg < T < Tg + 100 K
-  bool measurement_temperature_in_range = true;  // T0 within the same range
+  double log10_aT = 0.0;                        // eq. 3.2 at T
+  double log10_aT0 = 0.0;                       // eq. 3.4 at T0
+  double q = 0.0;                               // eq. 3.5, decades
+  double shift_factor = 1.0;                    // a_T / a_T0 = 10^Q: times at T = shift_factor × times at T0
+  bool temperature_in_range = true;             // T within Tg < T < Tg + 100 K
+  bool measurement_temperature_in_range = true; // T0 within the same range
 };
 
 // Shift from a measurement temperature T0 to a use temperature T (eq. 3.2–3.5).

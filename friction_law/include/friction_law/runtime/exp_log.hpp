@@ -41,9 +41,9 @@ inline double pow2_from_shifted(double shifted) noexcept {
 // that results near DBL_MAX and in the subnormal range need no special path.
 inline double exp(double x) noexcept {
   constexpr double log2e = 1.4426950408889634;
-  constexpr double x_max = 709.782712893384;     // ln DBL_MAX: above it e^x overflows
-  constexpr double x_min = -745.1332191019412;   // below it e^x rounds to 0
-  const double xc = std::min(std::max(x, x_min), x_max);  // NaN stays NaN
+  constexpr double x_max = 709.782712893384;             // ln DBL_MAX: above it e^x overflows
+  constexpr double x_min = -745.1332191019412;           // below it e^x rounds to 0
+  const double xc = std::min(std::max(x, x_min), x_max); // NaN stays NaN
   const double shifted = xc * log2e + round_shift;
   const double k = shifted - round_shift;
   const double r = (xc - k * ln2_hi) - k * ln2_lo;
@@ -55,7 +55,7 @@ inline double exp(double x) noexcept {
   const double d0 = c0 + r2 * c1, d1 = c2 + r2 * c3, d2 = c4 + r2 * c5;
   const double bracket = d0 + r4 * (d1 + r4 * d2);
   const double p = 1.0 + (r + r2 * bracket);
-  const double k1 = (k * 0.5 + round_shift);  // round(k/2), shifted
+  const double k1 = (k * 0.5 + round_shift); // round(k/2), shifted
   const double k2 = (k - (k1 - round_shift)) + round_shift;
   const double y = p * detail::pow2_from_shifted(k1) * detail::pow2_from_shifted(k2);
   constexpr double inf = std::numeric_limits<double>::infinity();

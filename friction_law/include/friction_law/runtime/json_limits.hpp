@@ -14,8 +14,8 @@
 
 namespace friction_law::runtime {
 
-inline constexpr std::size_t json_max_depth = 64;                   // nested objects and arrays
-inline constexpr std::size_t json_max_bytes = std::size_t{64} << 20;  // 64 MiB
+inline constexpr std::size_t json_max_depth = 64;                    // nested objects and arrays
+inline constexpr std::size_t json_max_bytes = std::size_t{64} << 20; // 64 MiB
 
 // Empty when `text` is within the limits, else the reason ("nests deeper than 64 levels (at byte
 // 70)"). Brackets inside strings do not count; the text need not be valid JSON (the parser that
@@ -29,9 +29,12 @@ inline std::string json_limits_violation(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {

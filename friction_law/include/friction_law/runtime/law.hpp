@@ -56,8 +56,7 @@ inline constexpr double batch_extrapolation_tolerance = 1e-11;
 
 // The results of one block as arrays (structure of arrays), field i belonging to point i.
 struct BatchBlock {
-  template <class T>
-  using Lanes = std::array<T, batch_block_size>;
+  template <class T> using Lanes = std::array<T, batch_block_size>;
   Lanes<double> mu_s, tau_s, delta_l, dmu_dp, dtau_dp, ddelta_dp;
   Lanes<Status> status;
   Lanes<bool> in_range;
@@ -82,7 +81,7 @@ struct LawHeader {
   std::string description;
   ValidityBox box;
   OutOfRangePolicy out_of_range = OutOfRangePolicy::clamp;
-  std::optional<double> p_n_regularisation;  // [Pa]; default box.p_n.min * default_regularisation_fraction
+  std::optional<double> p_n_regularisation; // [Pa]; default box.p_n.min * default_regularisation_fraction
   std::string fit_json;
   std::string provenance_json;
 };
@@ -138,7 +137,7 @@ public:
 
 private:
   struct Target {
-    double p_n, R_a, E;  // where the form is evaluated
+    double p_n, R_a, E; // where the form is evaluated
     Status status;
     bool in_range;
   };

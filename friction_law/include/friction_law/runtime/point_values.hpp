@@ -6,11 +6,11 @@
 namespace friction_law::runtime {
 
 struct PointValues {
-  double tau_s;      // [Pa]
-  double mu_s;       // tau_s/p_n [-]
-  double dmu_dp;     // [1/Pa]
-  double delta_l;    // [m], 0 when the law defines no limiting displacement
-  double ddelta_dp;  // [m/Pa]
+  double tau_s;     // [Pa]
+  double mu_s;      // tau_s/p_n [-]
+  double dmu_dp;    // [1/Pa]
+  double delta_l;   // [m], 0 when the law defines no limiting displacement
+  double ddelta_dp; // [m/Pa]
 };
 
 } // namespace friction_law::runtime

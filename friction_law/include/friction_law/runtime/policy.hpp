@@ -7,9 +7,9 @@
 namespace friction_law::runtime {
 
 enum class OutOfRangePolicy {
-  clamp,        // evaluate mu_s and delta_l at the nearest point of the box; tau_s = mu_s * p_n
-  extrapolate,  // evaluate the law's own formula outside the box (p_n floored, see law.hpp)
-  error,        // return Status::out_of_range with zero outputs
+  clamp,       // evaluate mu_s and delta_l at the nearest point of the box; tau_s = mu_s * p_n
+  extrapolate, // evaluate the law's own formula outside the box (p_n floored, see law.hpp)
+  error,       // return Status::out_of_range with zero outputs
 };
 
 // "clamp", "extrapolate", "error" (the spelling used in law files and on the command line).

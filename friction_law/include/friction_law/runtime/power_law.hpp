@@ -10,10 +10,10 @@
 namespace friction_law::runtime {
 
 struct PowerLawTerm {
-  double coefficient = 1.0;  // C, in the SI units that make y come out in Pa (tau_s) or m (delta_l)
-  double p_n = 0.0;          // exponent a of p_n
-  double R_a = 0.0;          // exponent b of R_a
-  double E = 0.0;            // exponent c of E
+  double coefficient = 1.0; // C, in the SI units that make y come out in Pa (tau_s) or m (delta_l)
+  double p_n = 0.0;         // exponent a of p_n
+  double R_a = 0.0;         // exponent b of R_a
+  double E = 0.0;           // exponent c of E
 };
 
 class PowerLaw {
@@ -43,9 +43,8 @@ public:
     double inv_p_ref;
   };
   PressureForm pressure_form(const Surface& s) const noexcept {
-    return {{tau_.y_ref, tau_.term.p_n, s.tau},
-            {delta_term_ ? delta_.y_ref : 0.0, delta_.term.p_n, s.delta},
-            inv_p_ref};
+    return {
+        {tau_.y_ref, tau_.term.p_n, s.tau}, {delta_term_ ? delta_.y_ref : 0.0, delta_.term.p_n, s.delta}, inv_p_ref};
   }
   bool uses_R_a() const noexcept { return uses_R_a_; }
   bool uses_E() const noexcept { return uses_E_; }
@@ -60,7 +59,7 @@ private:
   static Scaled scale(const PowerLawTerm& t, const char* field);
 
   // Reference point of the scaled form: typical magnitudes of rubber-pad contact (Table 7.1).
-  static constexpr double p_ref = 1e5, R_ref = 1e-6, E_ref = 1e7;  // Pa, m, Pa
+  static constexpr double p_ref = 1e5, R_ref = 1e-6, E_ref = 1e7; // Pa, m, Pa
   static constexpr double inv_p_ref = 1.0 / p_ref, inv_R_ref = 1.0 / R_ref, inv_E_ref = 1.0 / E_ref;
 
   Scaled tau_;
@@ -85,7 +84,7 @@ inline PointValues PowerLaw::at_surface(double p_n, const Surface& s) const noex
   const double a = tau_.term.p_n;
   const double tau = tau_.y_ref * std::exp(a * lp + s.tau);
   const double mu = tau * inv_p;
-  PointValues v{tau, mu, (a - 1.0) * mu * inv_p, 0.0, 0.0};  // d(k p^(a-1))/dp = (a-1) mu/p
+  PointValues v{tau, mu, (a - 1.0) * mu * inv_p, 0.0, 0.0}; // d(k p^(a-1))/dp = (a-1) mu/p
   if (delta_term_) {
     const double ad = delta_.term.p_n;
     v.delta_l = delta_.y_ref * std::exp(ad * lp + s.delta);

@@ -19,17 +19,17 @@ namespace friction_law::runtime {
 
 // The law's values at the current pressure p, as the runtime evaluator produces them.
 struct LawPoint {
-  double tau_s;      // static friction stress [Pa], >= 0
-  double dtau_dp;    // d tau_s/d p [-]
-  double delta_l;    // limiting (pre-sliding) displacement [m], >= 0 (0: the law defines none)
-  double ddelta_dp;  // d delta_l/d p [m/Pa]
+  double tau_s;     // static friction stress [Pa], >= 0
+  double dtau_dp;   // d tau_s/d p [-]
+  double delta_l;   // limiting (pre-sliding) displacement [m], >= 0 (0: the law defines none)
+  double ddelta_dp; // d delta_l/d p [m/Pa]
 };
 
 enum class UpdateStatus : std::uint8_t {
   ok,
-  invalid_input,    // NaN/inf, negative tau_s, delta_l, accumulated slip or dissipation, bad NFDIR or settings
-  numerical_error,  // finite inputs gave a non-finite result (overflow, e.g. tau_s/delta_min > DBL_MAX)
-  size_mismatch,    // batch call: the spans have different lengths
+  invalid_input,   // NaN/inf, negative tau_s, delta_l, accumulated slip or dissipation, bad NFDIR or settings
+  numerical_error, // finite inputs gave a non-finite result (overflow, e.g. tau_s/delta_min > DBL_MAX)
+  size_mismatch,   // batch call: the spans have different lengths
 };
 
 enum class Branch : std::uint8_t { stick, slip, open };
@@ -39,18 +39,18 @@ const char* branch_name(Branch b) noexcept;
 
 // Per-contact-point history. Components beyond NFDIR are ignored on input and zero on output.
 struct SlipState {
-  std::array<double, 2> elastic_slip{};  // gamma_e: stretch of the tangential spring [m]
-  double accumulated_slip = 0.0;         // sum of |plastic slip increments| [m], >= 0
-  double dissipation = 0.0;              // frictional work per unit area [J/m^2], >= 0
-  bool sliding = false;                  // the last increment ended on the slip branch
+  std::array<double, 2> elastic_slip{}; // gamma_e: stretch of the tangential spring [m]
+  double accumulated_slip = 0.0;        // sum of |plastic slip increments| [m], >= 0
+  double dissipation = 0.0;             // frictional work per unit area [J/m^2], >= 0
+  bool sliding = false;                 // the last increment ended on the slip branch
 };
 
 // What the solver gives for one point and one increment.
 struct StickSlipInput {
-  LawPoint law{};                          // at `pressure`; not read when the contact is open
-  double pressure = 0.0;                   // p [Pa], > 0 in compression; p <= 0 means open
-  std::array<double, 2> slip_increment{};  // Delta gamma [m] in the slip directions
-  bool open = false;                       // the solver reports the contact open
+  LawPoint law{};                         // at `pressure`; not read when the contact is open
+  double pressure = 0.0;                  // p [Pa], > 0 in compression; p <= 0 means open
+  std::array<double, 2> slip_increment{}; // Delta gamma [m] in the slip directions
+  bool open = false;                      // the solver reports the contact open
 };
 
 struct StickSlipResult {

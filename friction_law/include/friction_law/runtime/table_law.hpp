@@ -19,9 +19,9 @@ inline constexpr std::size_t default_table_nodes_per_axis = 16;
 inline constexpr double table_min_log_spacing = 1e-6;
 
 struct TableGrid {
-  std::vector<double> p_n;  // [Pa], strictly increasing (see table_min_log_spacing), > 0; size 1 = the law ignores p_n
-  std::vector<double> R_a;  // [m]
-  std::vector<double> E;    // [Pa]
+  std::vector<double> p_n; // [Pa], strictly increasing (see table_min_log_spacing), > 0; size 1 = the law ignores p_n
+  std::vector<double> R_a; // [m]
+  std::vector<double> E;   // [Pa]
   std::size_t size() const noexcept { return p_n.size() * R_a.size() * E.size(); }
   // Flat index of node (i, j, k): p_n runs fastest, E slowest.
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const noexcept {
@@ -45,9 +45,9 @@ public:
 
 private:
   struct Cell {
-    std::size_t i;  // lower node
-    double t;       // position in the cell, 0 at node i, 1 at node i + 1 (may leave [0, 1])
-    double inv_h;   // 1/(ln x_{i+1} - ln x_i), 0 on a degenerate axis
+    std::size_t i; // lower node
+    double t;      // position in the cell, 0 at node i, 1 at node i + 1 (may leave [0, 1])
+    double inv_h;  // 1/(ln x_{i+1} - ln x_i), 0 on a degenerate axis
   };
 
 public:
@@ -63,9 +63,9 @@ public:
   // the same arithmetic. Only for log-spaced (or single) p_n nodes, at most max_slice_nodes.
   static constexpr std::size_t max_slice_nodes = 256;
   struct PressureSlice {
-    std::array<double, max_slice_nodes + 1> ln_tau, ln_delta;  // per p_n node; a single node is repeated
-    double ln_first, inv_step, last_cell;  // cell of ln p_n: (ln p_n - ln_first) inv_step in [0, last_cell]
-    bool degenerate;                       // one p_n node: the law ignores p_n
+    std::array<double, max_slice_nodes + 1> ln_tau, ln_delta; // per p_n node; a single node is repeated
+    double ln_first, inv_step, last_cell; // cell of ln p_n: (ln p_n - ln_first) inv_step in [0, last_cell]
+    bool degenerate;                      // one p_n node: the law ignores p_n
     bool has_delta;
   };
   // False (out unwritten) when the p_n nodes are not log-spaced or too many.
@@ -90,17 +90,17 @@ private:
 
   private:
     std::vector<double> ln_, inv_h_;
-    double ln_first_ = 0.0, inv_step_ = 0.0, last_cell_ = 0.0;  // last_cell_ = n - 2
+    double ln_first_ = 0.0, inv_step_ = 0.0, last_cell_ = 0.0; // last_cell_ = n - 2
     bool uniform_ = false;
     bool degenerate_ = true;
   };
 
   TableGrid grid_;
   std::vector<double> tau_, delta_;
-  std::vector<std::array<double, 2>> ln_values_;  // (ln tau_s, ln delta_l) per node, together in memory
+  std::vector<std::array<double, 2>> ln_values_; // (ln tau_s, ln delta_l) per node, together in memory
   std::array<LogAxis, 3> axes_;
-  std::array<std::size_t, 3> strides_{};  // 0 on degenerate axes, so one code path serves all shapes
-  std::size_t row_ = 0, plane_ = 0;        // n_p and n_p n_R: grid_.index without reading the vectors
+  std::array<std::size_t, 3> strides_{}; // 0 on degenerate axes, so one code path serves all shapes
+  std::size_t row_ = 0, plane_ = 0;      // n_p and n_p n_R: grid_.index without reading the vectors
   bool has_delta_ = false;
 };
 

@@ -13,9 +13,9 @@ struct Interval {
 };
 
 struct ValidityBox {
-  Interval p_n;  // nominal pressure [Pa], min > 0
-  Interval R_a;  // average roughness [m], min > 0
-  Interval E;    // rubber elasticity modulus [Pa], min > 0
+  Interval p_n; // nominal pressure [Pa], min > 0
+  Interval R_a; // average roughness [m], min > 0
+  Interval E;   // rubber elasticity modulus [Pa], min > 0
   bool contains(double p, double ra, double e) const noexcept {
     return p_n.contains(p) && R_a.contains(ra) && E.contains(e);
   }

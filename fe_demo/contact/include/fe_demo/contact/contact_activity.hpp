@@ -16,9 +16,9 @@ enum class Activity { by_gap, held_closed, held_open };
 
 inline bool is_closed(double gap, Activity activity) {
   switch (activity) {
-    case Activity::held_closed: return true;
-    case Activity::held_open: return false;
-    default: return gap <= 0.0;
+  case Activity::held_closed: return true;
+  case Activity::held_open: return false;
+  default: return gap <= 0.0;
   }
 }
 

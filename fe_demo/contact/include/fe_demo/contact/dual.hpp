@@ -16,8 +16,7 @@
 
 namespace fe_demo::contact {
 
-template <int N>
-struct Dual {
+template <int N> struct Dual {
   static_assert(N > 0, "a dual number needs at least one variable");
   double value = 0.0;
   std::array<double, N> grad{};
@@ -32,48 +31,38 @@ struct Dual {
   }
 };
 
-template <class T>
-struct is_dual : std::false_type {};
-template <int N>
-struct is_dual<Dual<N>> : std::true_type {};
+template <class T> struct is_dual : std::false_type {};
+template <int N> struct is_dual<Dual<N>> : std::true_type {};
 
 // The scalar types the templated geometry accepts.
 template <class T>
 concept Scalar = std::is_same_v<T, double> || is_dual<T>::value;
 
 inline double value_of(double v) { return v; }
-template <int N>
-double value_of(const Dual<N>& d) {
-  return d.value;
-}
+template <int N> double value_of(const Dual<N>& d) { return d.value; }
 
 // ---- arithmetic: Dual with Dual ----
-template <int N>
-Dual<N> operator-(const Dual<N>& a) {
+template <int N> Dual<N> operator-(const Dual<N>& a) {
   Dual<N> r{-a.value, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = -a.grad[i];
   return r;
 }
-template <int N>
-Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) {
+template <int N> Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{a.value + b.value, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] + b.grad[i];
   return r;
 }
-template <int N>
-Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) {
+template <int N> Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{a.value - b.value, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] - b.grad[i];
   return r;
 }
-template <int N>
-Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
+template <int N> Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{a.value * b.value, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] * b.value + a.value * b.grad[i];
   return r;
 }
-template <int N>
-Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
+template <int N> Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
   // (a/b)' = (a' - (a/b) b')/b: one division per component less than the quotient rule.
   const double q = a.value / b.value;
   Dual<N> r{q, {}};
@@ -82,56 +71,29 @@ Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
 }
 
 // ---- arithmetic: Dual with double ----
-template <int N>
-Dual<N> operator+(const Dual<N>& a, double b) {
-  return Dual<N>{a.value + b, a.grad};
-}
-template <int N>
-Dual<N> operator+(double a, const Dual<N>& b) {
-  return b + a;
-}
-template <int N>
-Dual<N> operator-(const Dual<N>& a, double b) {
-  return Dual<N>{a.value - b, a.grad};
-}
-template <int N>
-Dual<N> operator-(double a, const Dual<N>& b) {
-  return -b + a;
-}
-template <int N>
-Dual<N> operator*(const Dual<N>& a, double b) {
+template <int N> Dual<N> operator+(const Dual<N>& a, double b) { return Dual<N>{a.value + b, a.grad}; }
+template <int N> Dual<N> operator+(double a, const Dual<N>& b) { return b + a; }
+template <int N> Dual<N> operator-(const Dual<N>& a, double b) { return Dual<N>{a.value - b, a.grad}; }
+template <int N> Dual<N> operator-(double a, const Dual<N>& b) { return -b + a; }
+template <int N> Dual<N> operator*(const Dual<N>& a, double b) {
   Dual<N> r{a.value * b, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] * b;
   return r;
 }
-template <int N>
-Dual<N> operator*(double a, const Dual<N>& b) {
-  return b * a;
-}
-template <int N>
-Dual<N> operator/(const Dual<N>& a, double b) {
+template <int N> Dual<N> operator*(double a, const Dual<N>& b) { return b * a; }
+template <int N> Dual<N> operator/(const Dual<N>& a, double b) {
   Dual<N> r{a.value / b, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] / b;
   return r;
 }
-template <int N>
-Dual<N> operator/(double a, const Dual<N>& b) {
-  return Dual<N>::constant(a) / b;
-}
+template <int N> Dual<N> operator/(double a, const Dual<N>& b) { return Dual<N>::constant(a) / b; }
 
-template <int N>
-Dual<N>& operator+=(Dual<N>& a, const Dual<N>& b) {
-  return a = a + b;
-}
-template <int N>
-Dual<N>& operator-=(Dual<N>& a, const Dual<N>& b) {
-  return a = a - b;
-}
+template <int N> Dual<N>& operator+=(Dual<N>& a, const Dual<N>& b) { return a = a + b; }
+template <int N> Dual<N>& operator-=(Dual<N>& a, const Dual<N>& b) { return a = a - b; }
 
 // ---- functions ----
 // d sqrt(a) = da / (2 sqrt(a)): infinite at a = 0, which the caller must keep away from.
-template <int N>
-Dual<N> sqrt(const Dual<N>& a) {
+template <int N> Dual<N> sqrt(const Dual<N>& a) {
   const double s = std::sqrt(a.value);
   Dual<N> r{s, {}};
   for (int i = 0; i < N; ++i) r.grad[i] = a.grad[i] / (2.0 * s);
@@ -139,27 +101,14 @@ Dual<N> sqrt(const Dual<N>& a) {
 }
 
 // ---- comparisons: on the value only (branch selection, not differentiation) ----
-template <int N>
-std::partial_ordering operator<=>(const Dual<N>& a, const Dual<N>& b) {
-  return a.value <=> b.value;
-}
-template <int N>
-bool operator==(const Dual<N>& a, const Dual<N>& b) {
-  return a.value == b.value;
-}
-template <int N>
-std::partial_ordering operator<=>(const Dual<N>& a, double b) {
-  return a.value <=> b;
-}
-template <int N>
-bool operator==(const Dual<N>& a, double b) {
-  return a.value == b;
-}
+template <int N> std::partial_ordering operator<=>(const Dual<N>& a, const Dual<N>& b) { return a.value <=> b.value; }
+template <int N> bool operator==(const Dual<N>& a, const Dual<N>& b) { return a.value == b.value; }
+template <int N> std::partial_ordering operator<=>(const Dual<N>& a, double b) { return a.value <=> b; }
+template <int N> bool operator==(const Dual<N>& a, double b) { return a.value == b; }
 
 // True when the value and every gradient component are finite.
 inline bool all_finite(double v) { return std::isfinite(v); }
-template <int N>
-bool all_finite(const Dual<N>& d) {
+template <int N> bool all_finite(const Dual<N>& d) {
   if (!std::isfinite(d.value)) return false;
   for (double g : d.grad)
     if (!std::isfinite(g)) return false;

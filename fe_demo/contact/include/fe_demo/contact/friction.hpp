@@ -21,14 +21,14 @@ struct FrictionSettings {
 FrictionSettings make_friction_settings(const friction_law_law* law, double R_a, double E);
 
 struct FrictionResponse {
-  double traction;            // tau [Pa], the C API's sign (above)
-  double dtraction_dslip;     // d tau / d Delta gamma [Pa/m]
-  double dtraction_dpressure; // d tau / d p [-]
+  double traction;               // tau [Pa], the C API's sign (above)
+  double dtraction_dslip;        // d tau / d Delta gamma [Pa/m]
+  double dtraction_dpressure;    // d tau / d p [-]
   friction_law_slip_state state; // end-of-increment state: commit it when the step converges
-  int branch;                 // FRICTION_LAW_BRANCH_STICK, _SLIP or _OPEN
-  int law_status;             // FRICTION_LAW_OK, _CLAMPED or _EXTRAPOLATED
-  double mu;                  // the law's static coefficient mu_s(p) [-]; 0 when open or frictionless
-  double dissipation_increment; // frictional work of the increment per unit area [J/m^2], >= 0
+  int branch;                    // FRICTION_LAW_BRANCH_STICK, _SLIP or _OPEN
+  int law_status;                // FRICTION_LAW_OK, _CLAMPED or _EXTRAPOLATED
+  double mu;                     // the law's static coefficient mu_s(p) [-]; 0 when open or frictionless
+  double dissipation_increment;  // frictional work of the increment per unit area [J/m^2], >= 0
 };
 
 // One stick/slip update at contact pressure p [Pa] (> 0 closed, <= 0 open) with slip increment
@@ -39,14 +39,13 @@ struct FrictionResponse {
 // of the C API caused by the input (out of range under the error policy, invalid input or
 // settings), friction_law::NumericalError for its numerical error; the status name is in the
 // message.
-FrictionResponse update_friction(const FrictionSettings& settings, double pressure,
-                                 double slip_increment, const friction_law_slip_state& committed);
+FrictionResponse update_friction(const FrictionSettings& settings, double pressure, double slip_increment,
+                                 const friction_law_slip_state& committed);
 
 // tau as a dual number: its value from the update, its gradient by the chain rule through the
 // dual pressure and slip increment (the committed state is data, not differentiated).
 template <int N>
-Dual<N> traction_dual(const FrictionResponse& f, const Dual<N>& pressure,
-                      const Dual<N>& slip_increment) {
+Dual<N> traction_dual(const FrictionResponse& f, const Dual<N>& pressure, const Dual<N>& slip_increment) {
   Dual<N> tau{f.traction, {}};
   for (int i = 0; i < N; ++i)
     tau.grad[i] = f.dtraction_dpressure * pressure.grad[i] + f.dtraction_dslip * slip_increment.grad[i];

@@ -15,13 +15,12 @@
 namespace fe_demo::contact {
 
 struct NormalPenalty {
-  double penalty = 0.0;    // epsilon_N [Pa/m], > 0
-  double smoothing = 0.0;  // s [m], >= 0; 0: the plain penalty
+  double penalty = 0.0;   // epsilon_N [Pa/m], > 0
+  double smoothing = 0.0; // s [m], >= 0; 0: the plain penalty
 };
 
 // p(g) of a closed point; S a double or a dual number.
-template <class S>
-S normal_pressure(const S& gap, const NormalPenalty& law) {
+template <class S> S normal_pressure(const S& gap, const NormalPenalty& law) {
   if (law.smoothing == 0.0 || gap > 0.0) return -law.penalty * gap;
   if (gap <= -law.smoothing) return -law.penalty * (gap + 0.5 * law.smoothing);
   return law.penalty / (2.0 * law.smoothing) * (gap * gap);

@@ -25,13 +25,13 @@
 namespace fe_demo::contact {
 
 struct RigidContactInput {
-  Eigen::Vector2d x;               // current position of the body point [m]
-  Eigen::Vector2d x_start;         // its position at the start of the increment [m]
-  Eigen::Vector2d rigid_increment; // displacement of the rigid surface over the increment [m]
-  double weight;                   // reference length * quadrature weight [m] (per unit thickness), > 0;
-                                   // a constant of the point (not differentiated): p is the force per
-                                   // reference length, so pass a reference-configuration weight
-  NormalPenalty normal;            // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
+  Eigen::Vector2d x;                    // current position of the body point [m]
+  Eigen::Vector2d x_start;              // its position at the start of the increment [m]
+  Eigen::Vector2d rigid_increment;      // displacement of the rigid surface over the increment [m]
+  double weight;                        // reference length * quadrature weight [m] (per unit thickness), > 0;
+                                        // a constant of the point (not differentiated): p is the force per
+                                        // reference length, so pass a reference-configuration weight
+  NormalPenalty normal;                 // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
   Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
@@ -43,11 +43,11 @@ struct RigidContactResult {
   double traction;           // tau [Pa], C API sign
   double slip_increment;     // Delta gamma [m]
   bool active;
-  Eigen::Vector2d normal;    // n at x (also when inactive)
-  Eigen::Vector2d tangent;   // t at x
-  ContactPointState trial;   // commit when the step converges
-  int law_status;            // FRICTION_LAW_OK, _CLAMPED, _EXTRAPOLATED
-  double mu;                 // mu_s(p) of the law, 0 when inactive or frictionless
+  Eigen::Vector2d normal;       // n at x (also when inactive)
+  Eigen::Vector2d tangent;      // t at x
+  ContactPointState trial;      // commit when the step converges
+  int law_status;               // FRICTION_LAW_OK, _CLAMPED, _EXTRAPOLATED
+  double mu;                    // mu_s(p) of the law, 0 when inactive or frictionless
   double dissipation_increment; // [J/m^2]
 };
 

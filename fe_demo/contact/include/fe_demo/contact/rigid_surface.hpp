@@ -35,8 +35,7 @@ struct PlaneSurface {
   double y; // y0 [m]
 };
 
-template <Scalar T>
-struct SurfacePoint {
+template <Scalar T> struct SurfacePoint {
   T gap;
   Vec2<T> normal;
   Vec2<T> tangent;
@@ -54,8 +53,7 @@ void require_finite_point(double x, double y);
 // friction_law::NumericalError for a gap that overflowed (a point near 1e308 m).
 void require_finite_gap(double gap);
 
-template <Scalar T>
-SurfacePoint<T> checked(const SurfacePoint<T>& p) {
+template <Scalar T> SurfacePoint<T> checked(const SurfacePoint<T>& p) {
   require_finite_gap(value_of(p.gap));
   return p;
 }
@@ -64,10 +62,7 @@ SurfacePoint<T> checked(const SurfacePoint<T>& p) {
 // friction_law::NumericalError at a circle's centre or for an overflowing gap. The surface's
 // parameters are checked by validate(), which the contact kernels call.
 
-template <Scalar T>
-Vec2<T> contact_tangent(const Vec2<T>& normal) {
-  return rotate_right(normal);
-}
+template <Scalar T> Vec2<T> contact_tangent(const Vec2<T>& normal) { return rotate_right(normal); }
 
 // Body outside the circle (centre c, radius R): g = |x - c| - R, n = (x - c)/|x - c|.
 template <Scalar T>
@@ -80,13 +75,11 @@ SurfacePoint<T> closest_point_on_circle(const Vec2<double>& centre, double radiu
   return checked(SurfacePoint<T>{r - radius, n, contact_tangent(n)});
 }
 
-template <Scalar T>
-SurfacePoint<T> closest_point(const CylinderSurface& s, const Vec2<T>& x) {
+template <Scalar T> SurfacePoint<T> closest_point(const CylinderSurface& s, const Vec2<T>& x) {
   return closest_point_on_circle(to_vec2(s.centre), s.radius, x);
 }
 
-template <Scalar T>
-SurfacePoint<T> closest_point(const PlaneSurface& s, const Vec2<T>& x) {
+template <Scalar T> SurfacePoint<T> closest_point(const PlaneSurface& s, const Vec2<T>& x) {
   require_finite_point(value_of(x.x), value_of(x.y));
   const Vec2<T> n{T{0.0}, T{1.0}};
   return checked(SurfacePoint<T>{x.y - s.y, n, contact_tangent(n)});
@@ -96,8 +89,7 @@ SurfacePoint<T> closest_point(const PlaneSurface& s, const Vec2<T>& x) {
 // flank x = R, with g = x - R and n = (1, 0). On the seam y = centre_y both give g = x - R and
 // n = (1, 0) for x > 0, so g and n are continuous there (the curvature term of the tangent
 // jumps, as the curvature of the surface does).
-template <Scalar T>
-SurfacePoint<T> closest_point(const PunchSurface& s, const Vec2<T>& x) {
+template <Scalar T> SurfacePoint<T> closest_point(const PunchSurface& s, const Vec2<T>& x) {
   require_finite_point(value_of(x.x), value_of(x.y));
   if (value_of(x.y) <= s.centre_y()) return closest_point_on_circle({0.0, s.centre_y()}, s.nose_radius, x);
   const Vec2<T> n{T{1.0}, T{0.0}};

@@ -56,37 +56,37 @@ using NodeTriple = std::array<Eigen::Vector2d, 3>; // start, end, mid
 double reference_chord_length(const NodeTriple& reference_nodes);
 
 struct SegmentContactInput {
-  NodeTriple slave_nodes;            // current [m]
-  NodeTriple slave_reference_nodes;  // reference [m] (for the slave face's stretch lambda_s)
-  double slave_xi;                   // xi_s of the quadrature point, in [0, 1]
-  NodeTriple master_nodes;           // current [m]; start and end ordered so that n = (-t_y, t_x)/|t|,
-                                     // t = dx_m/dxi, points out of the master body
-  NodeTriple master_reference_nodes; // reference [m]
-  double master_reference_offset;    // S at xi = 0 [m]
-  int master_segment;                // the caller's index of the master segment (stored in trial)
-  double master_xi_guess;            // start of the projection (find_master_segment's xi)
-  double weight;                     // reference length * quadrature weight [m] (slave side), > 0;
-                                     // the force uses w lambda_s, its current length
-  NormalPenalty normal;              // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
+  NodeTriple slave_nodes;               // current [m]
+  NodeTriple slave_reference_nodes;     // reference [m] (for the slave face's stretch lambda_s)
+  double slave_xi;                      // xi_s of the quadrature point, in [0, 1]
+  NodeTriple master_nodes;              // current [m]; start and end ordered so that n = (-t_y, t_x)/|t|,
+                                        // t = dx_m/dxi, points out of the master body
+  NodeTriple master_reference_nodes;    // reference [m]
+  double master_reference_offset;       // S at xi = 0 [m]
+  int master_segment;                   // the caller's index of the master segment (stored in trial)
+  double master_xi_guess;               // start of the projection (find_master_segment's xi)
+  double weight;                        // reference length * quadrature weight [m] (slave side), > 0;
+                                        // the force uses w lambda_s, its current length
+  NormalPenalty normal;                 // epsilon_N [Pa/m] > 0 and the smoothing s [m] >= 0 (normal_penalty.hpp)
   Activity activity = Activity::by_gap; // whether the gap or the solver decides (contact_activity.hpp)
 };
 
 struct SegmentContactResult {
-  std::array<double, segment_dofs> force;                       // [N/m], ordering above
-  Eigen::Matrix<double, segment_dofs, segment_dofs> dforce_du;  // d force_i / d u_j [N/m^2]
-  double gap;               // g [m] (also when inactive)
-  double pressure;          // p [Pa]
-  double traction;          // tau [Pa], C API sign (friction.hpp)
-  double slip_increment;    // Delta gamma [m]
-  double master_xi;         // xi_m (may lie slightly outside [0, 1]: then search again)
-  Eigen::Vector2d normal;   // n of the master at xi_m
-  Eigen::Vector2d tangent;  // t = (n_y, -n_x)
+  std::array<double, segment_dofs> force;                      // [N/m], ordering above
+  Eigen::Matrix<double, segment_dofs, segment_dofs> dforce_du; // d force_i / d u_j [N/m^2]
+  double gap;                                                  // g [m] (also when inactive)
+  double pressure;                                             // p [Pa]
+  double traction;                                             // tau [Pa], C API sign (friction.hpp)
+  double slip_increment;                                       // Delta gamma [m]
+  double master_xi;        // xi_m (may lie slightly outside [0, 1]: then search again)
+  Eigen::Vector2d normal;  // n of the master at xi_m
+  Eigen::Vector2d tangent; // t = (n_y, -n_x)
   bool active;
-  ContactPointState trial;  // master_segment = input's, master_coordinate = S(xi_m)
+  ContactPointState trial; // master_segment = input's, master_coordinate = S(xi_m)
   int law_status;
-  double mu;                // mu_s(p), 0 when inactive or frictionless
+  double mu;                    // mu_s(p), 0 when inactive or frictionless
   double dissipation_increment; // [J/m^2]
-  double current_weight;    // w lambda_s [m]: the length the point's p and tau act on
+  double current_weight;        // w lambda_s [m]: the length the point's p and tau act on
 };
 
 // Inactive (g > 0): zero forces and tangent, trial = committed with the spring released and

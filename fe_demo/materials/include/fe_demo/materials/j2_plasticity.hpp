@@ -42,11 +42,11 @@ struct J2State {
 };
 
 struct J2Response {
-  Matrix3 first_piola;   // P = tau F^{-T} [Pa]
-  Matrix3 kirchhoff;     // tau [Pa]
-  Tangent tangent;       // consistent dP/dF (tensor.hpp for the index convention)
-  J2State trial;         // state after this step; commit it when the step converges
-  bool plastic = false;  // the step yielded
+  Matrix3 first_piola;       // P = tau F^{-T} [Pa]
+  Matrix3 kirchhoff;         // tau [Pa]
+  Tangent tangent;           // consistent dP/dF (tensor.hpp for the index convention)
+  J2State trial;             // state after this step; commit it when the step converges
+  bool plastic = false;      // the step yielded
   int return_iterations = 0; // Newton iterations of the scalar return equation
 };
 

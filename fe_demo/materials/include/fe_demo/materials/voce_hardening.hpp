@@ -27,10 +27,10 @@ void validate(const VoceHardening& h);
 //   sigma_y(eps_pu) = sigma_u,   H / (1 + H/E) = sigma_u,   H = sigma_y'(eps_pu),
 // with eps_pu = eps_u - sigma_u / E.
 struct TensileData {
-  double youngs_modulus;           // E [Pa]
-  double yield_stress;             // sigma_0 [Pa]
-  double ultimate_strength;        // engineering UTS [Pa]
-  double uniform_elongation;       // engineering strain at the UTS, e_u [-]
+  double youngs_modulus;     // E [Pa]
+  double yield_stress;       // sigma_0 [Pa]
+  double ultimate_strength;  // engineering UTS [Pa]
+  double uniform_elongation; // engineering strain at the UTS, e_u [-]
 };
 
 VoceHardening fit_voce_to_tensile_test(const TensileData& data);

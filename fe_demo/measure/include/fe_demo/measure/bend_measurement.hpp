@@ -9,8 +9,8 @@ namespace fe_demo::measure {
 
 struct BendMeasurementOptions {
   ArcSelectionOptions arc;
-  bool centre_on_axis = true;  // half model: centre at (axis_x, b)
-  double axis_x = 0.0;         // [m]
+  bool centre_on_axis = true; // half model: centre at (axis_x, b)
+  double axis_x = 0.0;        // [m]
 };
 
 struct BendMeasurement {
@@ -28,4 +28,4 @@ BendMeasurement measure_bend_radius(const Points& midline, const BendMeasurement
 CircleFit fit_bend_arc(const Points& midline, std::size_t first, std::size_t last,
                        const BendMeasurementOptions& options = {});
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

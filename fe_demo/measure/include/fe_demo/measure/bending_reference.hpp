@@ -10,19 +10,19 @@
 namespace fe_demo::measure {
 
 struct BendingMaterial {
-  double youngs_modulus;  // E [Pa]
-  double poisson_ratio;   // ν
-  double yield_stress;    // σ_y [Pa] (uniaxial, von Mises)
+  double youngs_modulus; // E [Pa]
+  double poisson_ratio;  // ν
+  double yield_stress;   // σ_y [Pa] (uniaxial, von Mises)
 };
 
 // The Alclad 2024 strip (thesis §7.2 / REFERENCES §1).
 inline constexpr BendingMaterial alclad_2024{72e9, 0.33, 270e6};
-inline constexpr double alclad_2024_thickness = 0.7e-3;  // [m]
+inline constexpr double alclad_2024_thickness = 0.7e-3; // [m]
 
-double plane_strain_modulus(const BendingMaterial& m);       // E'
-double plane_strain_yield_stress(const BendingMaterial& m);  // σ' (von Mises, ε_z = 0)
-double elastic_limit_radius(double thickness, const BendingMaterial& m);  // ρ_e = E' t / (2σ')
-double bending_parameter(double loaded_radius, double thickness, const BendingMaterial& m);  // x
+double plane_strain_modulus(const BendingMaterial& m);                                      // E'
+double plane_strain_yield_stress(const BendingMaterial& m);                                 // σ' (von Mises, ε_z = 0)
+double elastic_limit_radius(double thickness, const BendingMaterial& m);                    // ρ_e = E' t / (2σ')
+double bending_parameter(double loaded_radius, double thickness, const BendingMaterial& m); // x
 
 // ρ/ρ_f as a function of x: 1 − 3x + 4x³ for x < 1/2, 0 (no permanent curvature) beyond.
 double springback_ratio(double x);
@@ -40,4 +40,4 @@ double loaded_radius_for_springback(double springback_radius, double thickness, 
 double springback_radius_for_punch(double punch_radius, double thickness, const BendingMaterial& m);
 double punch_radius_for_springback(double springback_radius, double thickness, const BendingMaterial& m);
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

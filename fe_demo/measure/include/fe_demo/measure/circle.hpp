@@ -18,16 +18,16 @@ struct Circle {
 
 struct CircleFit {
   Circle circle;
-  double rms_residual;      // RMS of the orthogonal distances ‖p − c‖ − R [m]
-  std::size_t points_used;  // number of points the fit saw
-  double arc_angle;         // angle the points span seen from the centre [rad], in [0, 2π]
-  int iterations;           // Levenberg–Marquardt iterations (0 for a purely algebraic fit)
+  double rms_residual;     // RMS of the orthogonal distances ‖p − c‖ − R [m]
+  std::size_t points_used; // number of points the fit saw
+  double arc_angle;        // angle the points span seen from the centre [rad], in [0, 2π]
+  int iterations;          // Levenberg–Marquardt iterations (0 for a purely algebraic fit)
 };
 
 // Thrown for inputs no circle can be fitted to: fewer than three points, coincident or
 // collinear points, non-finite coordinates. The message says which.
 class FitError : public std::invalid_argument {
- public:
+public:
   using std::invalid_argument::invalid_argument;
 };
 
@@ -44,4 +44,4 @@ double arc_angle(const Points& points, const Eigen::Vector2d& centre);
 // Fills residual, point count and arc angle for a circle found by any method.
 CircleFit evaluate_fit(const Points& points, const Circle& circle, int iterations);
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

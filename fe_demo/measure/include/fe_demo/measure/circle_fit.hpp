@@ -16,7 +16,7 @@ namespace fe_demo::measure {
 
 struct GeometricFitOptions {
   int max_iterations = 100;
-  double step_tolerance = 1e-13;  // stop when the step is below this times the radius
+  double step_tolerance = 1e-13; // stop when the step is below this times the radius
 };
 
 Circle kasa_fit(const Points& points);
@@ -28,4 +28,4 @@ CircleFit fit_circle(const Points& points, const GeometricFitOptions& options = 
 CircleFit fit_circle_centre_on_axis(const Points& points, double axis_x = 0.0, bool refine = true,
                                     const GeometricFitOptions& options = {});
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

@@ -11,14 +11,14 @@
 
 namespace fe_demo::measure {
 
-using Midline = std::vector<Eigen::Vector2d>;  // strip mid-line nodes, ordered along the strip [m]
+using Midline = std::vector<Eigen::Vector2d>; // strip mid-line nodes, ordered along the strip [m]
 
 // The arc of the strip mid-line a formed radius is fitted over (mid-line node indices, inclusive).
 struct FormedArc {
-  bool found = false;  // false: no curved arc (e.g. before any bending)
+  bool found = false; // false: no curved arc (e.g. before any bending)
   std::size_t first = 0, last = 0;
-  double radius = 0.0;  // [m]
-  double angle = 0.0;   // the arc's angle [rad]
+  double radius = 0.0; // [m]
+  double angle = 0.0;  // the arc's angle [rad]
 };
 
 // The mid-line's own constant-curvature arc and its radius (centre on the symmetry axis x = 0);
@@ -30,21 +30,21 @@ FormedArc formed_arc(const Midline& midline);
 double radius_over(const FormedArc& arc, const Midline& midline);
 
 class Springback {
- public:
-  void measure_loaded(Midline midline);    // at the end of loading
-  void measure_released(Midline midline);  // after the release
+public:
+  void measure_loaded(Midline midline);   // at the end of loading
+  void measure_released(Midline midline); // after the release
 
   const FormedArc& loaded_arc() const { return loaded_arc_; }
-  double radius() const { return radius_; }                        // over the loaded arc [m]; 0 before the release
-  double reselected_radius() const { return reselected_radius_; }  // over its own arc [m]; 0 before the release
+  double radius() const { return radius_; }                       // over the loaded arc [m]; 0 before the release
+  double reselected_radius() const { return reselected_radius_; } // over its own arc [m]; 0 before the release
   const Midline& loaded_midline() const { return loaded_; }
   const Midline& released_midline() const { return released_; }
 
- private:
+private:
   Midline loaded_, released_;
   FormedArc loaded_arc_;
   double radius_ = 0.0;
   double reselected_radius_ = 0.0;
 };
 
-}  // namespace fe_demo::measure
+} // namespace fe_demo::measure

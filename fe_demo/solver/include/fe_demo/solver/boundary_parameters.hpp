@@ -9,11 +9,11 @@ class ParameterHandler;
 namespace fe_demo::solver {
 
 struct BoundaryParameters {
-  std::vector<unsigned> fix_x, fix_y;      // boundary ids held at u_x = 0, u_y = 0
-  std::vector<unsigned> drive_x, drive_y;  // boundary ids whose u_x, u_y follow the load stages
+  std::vector<unsigned> fix_x, fix_y;     // boundary ids held at u_x = 0, u_y = 0
+  std::vector<unsigned> drive_x, drive_y; // boundary ids whose u_x, u_y follow the load stages
 
   static void declare_parameters(dealii::ParameterHandler& prm);
   void parse_parameters(dealii::ParameterHandler& prm);
 };
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -14,12 +14,12 @@ namespace fe_demo::solver {
 
 // Subsection "Friction" of a pair: the law file and the friction_law_contact settings.
 struct FrictionParameters {
-  std::string law_file;               // absolute path; empty: frictionless
-  bool limiting_displacement = true;  // false: the law's delta_l is dropped, delta_min sets the stick spring
-  double delta_min;                   // floor on delta_l [m]; default the C API's (friction_law_contact_init)
-  double roughness = 0.3e-6;          // R_a of the metal surface [m]
-  double rubber_modulus = 13.56e6;    // E of the rubber [Pa]
-  std::string out_of_range = "default";  // default | clamp | extrapolate | error
+  std::string law_file;                 // absolute path; empty: frictionless
+  bool limiting_displacement = true;    // false: the law's delta_l is dropped, delta_min sets the stick spring
+  double delta_min;                     // floor on delta_l [m]; default the C API's (friction_law_contact_init)
+  double roughness = 0.3e-6;            // R_a of the metal surface [m]
+  double rubber_modulus = 13.56e6;      // E of the rubber [Pa]
+  std::string out_of_range = "default"; // default | clamp | extrapolate | error
 
   FrictionParameters();
   static void declare_parameters(dealii::ParameterHandler& prm);
@@ -39,8 +39,8 @@ struct PenaltyParameters {
 
 // Body faces against the rigid tool.
 struct RigidContactParameters : PenaltyParameters {
-  std::vector<unsigned> frictional_boundaries;    // boundary ids that touch the tool with friction
-  std::vector<unsigned> frictionless_boundaries;  // ... and without
+  std::vector<unsigned> frictional_boundaries;   // boundary ids that touch the tool with friction
+  std::vector<unsigned> frictionless_boundaries; // ... and without
   FrictionParameters friction;
 
   bool present() const { return !frictional_boundaries.empty() || !frictionless_boundaries.empty(); }
@@ -50,7 +50,7 @@ struct RigidContactParameters : PenaltyParameters {
 
 // The strip (slave faces) against the pad's quadratic faces (master).
 struct DeformableContactParameters : PenaltyParameters {
-  int slave_boundary = -1;   // -1: no deformable pair
+  int slave_boundary = -1; // -1: no deformable pair
   int master_boundary = -1;
   FrictionParameters friction;
 
@@ -60,4 +60,4 @@ struct DeformableContactParameters : PenaltyParameters {
   void parse_parameters(dealii::ParameterHandler& prm, const std::filesystem::path& scene_folder);
 };
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -14,7 +14,7 @@
 namespace fe_demo::solver {
 
 class DirectSolver {
- public:
+public:
   DirectSolver();
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
@@ -27,7 +27,7 @@ class DirectSolver {
 
   unsigned symbolic_analyses() const { return symbolic_analyses_; }
 
- private:
+private:
   bool same_pattern(const dealii::SparsityPattern& p) const;
   void analyse(const dealii::SparsityPattern& p);
   void free_numeric();
@@ -36,11 +36,11 @@ class DirectSolver {
   // A in compressed rows with ascending columns, which UMFPACK reads as the columns of A^T.
   std::vector<std::int64_t> row_start_, column_;
   std::vector<double> value_;
-  std::vector<std::size_t> source_;  // value_[k] = the k-th stored entry of A in deal.II's order
+  std::vector<std::size_t> source_; // value_[k] = the k-th stored entry of A in deal.II's order
   std::vector<double> control_;
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
   unsigned symbolic_analyses_ = 0;
 };
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -14,20 +14,20 @@ namespace fe_demo::solver {
 // (relative to the start of the run) over `steps` equal steps.
 struct StageParameters {
   unsigned steps = 0;
-  std::array<double, 2> tool_displacement{0, 0};      // [m]
-  std::array<double, 2> boundary_displacement{0, 0};  // of the drive boundaries [m]
+  std::array<double, 2> tool_displacement{0, 0};     // [m]
+  std::array<double, 2> boundary_displacement{0, 0}; // of the drive boundaries [m]
 };
 
 struct LoadingParameters {
   static constexpr unsigned max_stages = 4;
-  std::vector<StageParameters> stages;  // the stages with steps > 0, in order
-  bool release = false;                 // springback of the strip after the last stage
+  std::vector<StageParameters> stages; // the stages with steps > 0, in order
+  bool release = false;                // springback of the strip after the last stage
   unsigned release_steps = 16;
-  double release_decades = 8.0;  // the contact penalties fall geometrically over these, then to zero
+  double release_decades = 8.0; // the contact penalties fall geometrically over these, then to zero
 
   static void declare_parameters(dealii::ParameterHandler& prm);
   // Throws SceneError when no stage has steps.
   void parse_parameters(dealii::ParameterHandler& prm);
 };
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -23,4 +23,4 @@ void check_no_shared_vertices(const dealii::Triangulation<2>& tria);
 // first assembly. Throws SceneError naming the file, the material id and the corner.
 void check_cell_shapes(const dealii::Triangulation<2>& tria, const std::string& path);
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

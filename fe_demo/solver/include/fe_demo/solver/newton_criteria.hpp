@@ -14,13 +14,13 @@ namespace fe_demo::solver {
 
 struct StepReport {
   bool converged = false;
-  bool stalled = false;     // accepted at the stall tolerance, not the residual tolerance
+  bool stalled = false; // accepted at the stall tolerance, not the residual tolerance
   unsigned iterations = 0;
   double residual = 0.0;
-  double reference = 0.0;   // the force norm the residual is compared with
-  double best_residual = std::numeric_limits<double>::infinity();  // lowest residual so far
-  unsigned best_iteration = 0;                                      // and where
-  std::string failure;  // why Newton gave up
+  double reference = 0.0;                                         // the force norm the residual is compared with
+  double best_residual = std::numeric_limits<double>::infinity(); // lowest residual so far
+  unsigned best_iteration = 0;                                    // and where
+  std::string failure;                                            // why Newton gave up
 };
 
 // The residual of this iteration, and the lowest so far (what the cycling rule counts from).
@@ -56,7 +56,8 @@ inline bool without_progress(const StepReport& rep, const NewtonParameters& newt
 // new best for` iterations (in the strip-bending runs such attempts cycled to the iteration limit).
 // An attempt that has been within the stall tolerance is left to that rule: it may be accepted.
 inline bool cycling(const StepReport& rep, const NewtonParameters& newton) {
-  return newton.give_up_without_new_best > 0 && rep.iterations >= rep.best_iteration + newton.give_up_without_new_best &&
+  return newton.give_up_without_new_best > 0 &&
+         rep.iterations >= rep.best_iteration + newton.give_up_without_new_best &&
          rep.best_residual > newton.stall_tolerance * rep.reference;
 }
 
@@ -72,4 +73,4 @@ double reversal_damping(const Vector& du, const Vector& previous_du, double prev
   return reversed ? 0.5 * previous_damping : 1.0;
 }
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -8,10 +8,10 @@ class ParameterHandler;
 namespace fe_demo::solver {
 
 struct OutputParameters {
-  unsigned every = 0;  // VTU and contact-point table every n converged steps (0: stage ends only)
+  unsigned every = 0; // VTU and contact-point table every n converged steps (0: stage ends only)
 
   static void declare_parameters(dealii::ParameterHandler& prm);
   void parse_parameters(dealii::ParameterHandler& prm);
 };
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver

@@ -3,8 +3,8 @@
 // small enough that stiffness times displacement stays finite in the assembly.
 namespace fe_demo::solver::bounds {
 
-inline constexpr double max_modulus = 1e15;  // moduli and stresses [Pa]
-inline constexpr double max_penalty = 1e20;  // contact penalties [Pa/m]
-inline constexpr double max_length = 1e3;    // positions, displacements, radii, smoothing [m]
+inline constexpr double max_modulus = 1e15; // moduli and stresses [Pa]
+inline constexpr double max_penalty = 1e20; // contact penalties [Pa/m]
+inline constexpr double max_length = 1e3;   // positions, displacements, radii, smoothing [m]
 
-}  // namespace fe_demo::solver::bounds
+} // namespace fe_demo::solver::bounds

@@ -21,21 +21,21 @@ namespace fe_demo::solver {
 
 struct Scene {
   std::string name;
-  std::string mesh_file;         // absolute path
-  std::string output_directory;  // where results go
+  std::string mesh_file;        // absolute path
+  std::string output_directory; // where results go
   // Every key's value after the overrides, as deal.II's ShortJSON: run.json repeats it so that
   // a post-processor takes G, nu, R, mu... from the run itself, not from a copy that can drift.
   std::string parameters_json;
 
   DiscretisationParameters discretisation;
-  StripParameters strip;  // material id 1
-  PadParameters pad;      // material id 2
+  StripParameters strip; // material id 1
+  PadParameters pad;     // material id 2
   BoundaryParameters boundary;
   ToolParameters tool;
   RigidContactParameters rigid_contact;
   DeformableContactParameters deformable_contact;
   LoadingParameters loading;
-  NewtonParameters newton;  // subsection "Solver"
+  NewtonParameters newton; // subsection "Solver"
   OutputParameters output;
 };
 
@@ -46,4 +46,4 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
 // The whole parameter tree with defaults and documentation, as a .prm text (fe-demo --print-parameters).
 std::string default_parameters();
 
-}  // namespace fe_demo::solver
+} // namespace fe_demo::solver
