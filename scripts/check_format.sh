@@ -12,10 +12,15 @@ if [[ -z "$formatter" ]]; then
 fi
 mapfile -d '' files < <(find friction_law fe_demo tests benchmarks python \
   \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.c' \) -type f -print0 | sort -z)
-unformatted=()
-for f in "${files[@]}"; do
-  "$formatter" --style=file --dry-run --Werror "$f" >/dev/null 2>&1 || unformatted+=("$f")
-done
+# One process for all files (a process per file took most of the check's time); each differing file
+# is named in its "file:line:col: error: code should be clang-formatted" lines.
+report=$("$formatter" --style=file --dry-run --Werror "${files[@]}" 2>&1)
+status=$?
+mapfile -t unformatted < <(grep -o '^[^:]*:[0-9]*:[0-9]*: error' <<<"$report" | cut -d: -f1 | sort -u)
+if ((status != 0 && ${#unformatted[@]} == 0)); then
+  echo "format check: $formatter failed: $report" >&2
+  exit 1
+fi
 if ((${#unformatted[@]})); then
   echo "format check: ${#unformatted[@]} of ${#files[@]} files differ from .clang-format (clang-format -i <file>):" >&2
   printf '  %s\n' "${unformatted[@]}" >&2

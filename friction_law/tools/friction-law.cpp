@@ -1,5 +1,6 @@
-// friction-law: the command-line tool over the static friction models (one subcommand per stage).
+// static-friction (alias friction-law): the command-line tool over the static friction models (one subcommand per stage).
 #include "cli/command.hpp"
+#include "cli/program_name.hpp"
 
 #include <array>
 #include <cstring>
@@ -40,7 +41,8 @@ constexpr std::array commands{
 };
 
 void print_usage(std::ostream& out) {
-  out << "usage: friction-law <command> [options]   (friction-law <command> --help for details)\n\ncommands:\n";
+  const std::string& name = friction_law::cli::program_name();
+  out << "usage: " << name << " <command> [options]   (" << name << " <command> --help for details)\n\ncommands:\n";
   for (const auto& c : commands)
     out << "  " << c.name << std::string(22 - std::strlen(c.name), ' ') << c.summary << "\n";
 }
@@ -48,6 +50,7 @@ void print_usage(std::ostream& out) {
 } // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 0) friction_law::cli::set_program_name(argv[0]);
   if (argc < 2) {
     print_usage(std::cerr);
     return friction_law::cli::exit_bad_input;
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   for (const auto& c : commands)
     if (name == c.name) return c.run(args);
-  std::cerr << "friction-law: unknown command '" << name << "' (see friction-law --help)\n";
+  const std::string& program = friction_law::cli::program_name();
+  std::cerr << program << ": unknown command '" << name << "' (see " << program << " --help)\n";
   return friction_law::cli::exit_bad_input;
 }

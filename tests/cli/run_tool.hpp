@@ -1,5 +1,5 @@
 #pragma once
-// Runs the friction-law executable as a user would and captures its exit status and output.
+// Runs the static-friction executable as a user would and captures its exit status and output.
 #include <array>
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,5 @@
 #include "cli/arguments.hpp"
+#include "cli/program_name.hpp"
 
 #include "friction_law/model/input_error.hpp"
 #include "friction_law/runtime/json_limits.hpp"
@@ -210,7 +211,7 @@ bool Arguments::flag(const std::string& name) const { return option(name).value 
 
 std::string Arguments::help() const {
   std::ostringstream out;
-  out << "usage: friction-law " << command_ << " [options]\n\n" << summary_ << "\n\noptions:\n";
+  out << "usage: " << program_name() << " " << command_ << " [options]\n\n" << summary_ << "\n\noptions:\n";
   for (const auto& name : order_) {
     const Option& o = options_.at(name);
     std::string left = "  --" + name;

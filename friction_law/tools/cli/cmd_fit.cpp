@@ -142,7 +142,7 @@ void write_law_file(const Arguments& a, const std::vector<SweepRow>& rows, const
   };
   h.box = {range(&SweepRow::pressure), range(&SweepRow::roughness), range(&SweepRow::modulus)};
   h.fit_json = nlohmann::json{{"tau_s", law_json(tau)}, {"delta_l", law_json(delta)}}.dump();
-  h.provenance_json = nlohmann::json{{"tool", "friction-law fit"},
+  h.provenance_json = nlohmann::json{{"tool", "static-friction fit"},
                                      {"results", a.text("results")},
                                      {"rows", rows.size()},
                                      {"source", a.has("source") ? a.text("source") : std::string("not given")}}

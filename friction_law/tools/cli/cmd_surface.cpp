@@ -2,6 +2,7 @@
 // ch. 7's generated surfaces). Options and JSON keys are SI; files may carry other units and are
 // converted by the readers (height_map_io.hpp).
 #include "cli/command.hpp"
+#include "cli/program_name.hpp"
 
 #include "friction_law/model/form_removal.hpp"
 #include "friction_law/model/height_map_io.hpp"
@@ -20,8 +21,8 @@ namespace {
 
 using namespace friction_law::model;
 
-constexpr const char* surface_usage =
-    "usage: friction-law surface <action> [options]   (friction-law surface <action> --help for details)\n\n"
+// The usage text after its first line (which names the program as it was started).
+constexpr const char* surface_actions =
     "actions:\n"
     "  generate    random rough surface (exponential ACF or self-affine) written to --output FILE\n"
     "  analyze     roughness, summit and spectral parameters of a height map (FILE or --input FILE)\n"
@@ -273,15 +274,21 @@ constexpr Action actions[] = {
      compute_convert},
 };
 
+void print_surface_usage(std::ostream& out) {
+  const std::string& name = program_name();
+  out << "usage: " << name << " surface <action> [options]   (" << name << " surface <action> --help for details)\n\n"
+      << surface_actions;
+}
+
 } // namespace
 
 int run_surface(std::span<const std::string> args) {
   if (args.empty()) {
-    std::cerr << surface_usage;
+    print_surface_usage(std::cerr);
     return exit_bad_input;
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << surface_usage;
+    print_surface_usage(std::cout);
     return exit_ok;
   }
   for (const Action& action : actions) {
@@ -294,7 +301,7 @@ int run_surface(std::span<const std::string> args) {
     action.declare(arguments);
     return execute(arguments, rest, [&](const Arguments& a) { return guarded([&] { return action.compute(a); }); });
   }
-  std::cerr << "friction-law: unknown surface action '" << args[0] << "' (valid: generate, analyze, convert)\n";
+  std::cerr << program_name() << ": unknown surface action '" << args[0] << "' (valid: generate, analyze, convert)\n";
   return exit_bad_input;
 }
 

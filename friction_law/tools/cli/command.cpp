@@ -1,4 +1,5 @@
 #include "cli/command.hpp"
+#include "cli/program_name.hpp"
 
 #include "friction_law/model/input_error.hpp"
 
@@ -14,13 +15,13 @@ int execute(Arguments& arguments, std::span<const std::string> args,
     report.print(std::cout, arguments.flag("json"));
     return exit_ok;
   } catch (const UsageError& e) {
-    std::cerr << "friction-law: " << e.what() << "\n";
+    std::cerr << program_name() << ": " << e.what() << "\n";
     return exit_bad_input;
   } catch (const InputError& e) {
-    std::cerr << "friction-law: " << e.what() << "\n";
+    std::cerr << program_name() << ": " << e.what() << "\n";
     return exit_bad_input;
   } catch (const std::exception& e) {
-    std::cerr << "friction-law: error: " << e.what() << "\n";
+    std::cerr << program_name() << ": error: " << e.what() << "\n";
     return exit_failure;
   }
 }
