@@ -102,3 +102,10 @@ set_tests_properties(FeVerification.MissedToleranceFails PROPERTIES LABELS fe TI
 # The installed tree as a downstream user gets it: find_package, pkg-config, an Abaqus-style
 # Fortran user library and the Python bindings, all against a temporary prefix (ctest -L install).
 add_subdirectory(install)
+
+# The chapter 7 reproduction: a reduced Table 7.1 sweep (96 tasks, one thread, a few seconds) through
+# the sweep and fit code, against the full sweep's eq. 7.1-7.4 (docs/validation.md).
+add_executable(reproduction_tests ${CMAKE_CURRENT_SOURCE_DIR}/reproduction/table_7_1_reproduction_test.cpp)
+target_link_libraries(reproduction_tests PRIVATE friction_law_fit GTest::gtest_main project_warnings)
+target_compile_definitions(reproduction_tests PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(reproduction_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reproduction TIMEOUT 120)
