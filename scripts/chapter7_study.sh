@@ -13,7 +13,8 @@ source scripts/lib/figures.sh
 
 config=friction_law/sweeps/table_7_1.json
 # Every model sweeps the same grid and surfaces. Fig. 7.1-7.7 show the deterministic model
-# (equivalent asperities), whose exponents come closest to the thesis's (docs/validation.md).
+# (equivalent asperities), the model the thesis's evidence points to for chapter 7 (docs/validation.md,
+# "The configuration the thesis supports").
 models="statistical deterministic bem"
 figure_model=deterministic
 
@@ -159,3 +160,6 @@ for model in models:
         parts = ["%s = %.3f [%g]" % (name, f[key + "_" + name], thesis) for name, thesis in exps]
         print("    %-26s %s   R2 = %.3f" % (title, ",  ".join(parts), f[key + "_R2"]))
 PY
+
+echo "The configuration the thesis supports ($figure_model model) against eq. 7.1-7.4 (fit over thesis in brackets):"
+python3 scripts/lib/thesis_comparison.py "$data/fit_$figure_model.json"
