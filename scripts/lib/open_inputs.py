@@ -3,7 +3,7 @@ does not fix (issue 16, item 1). Run through scripts/open_inputs_study.sh.
 
 For one input at a time, every variant of it is swept with `friction-law sweep` on a small grid
 (p_n 1e3-1e6 Pa x4, R_a 0.3-1.2 um x3, E 6.75-27 MPa x3, 2 surfaces per point, the 256 x 256
-maps at 1 um of friction_law/sweeps/table_7_1.json) by each contact model it
+maps at 1 um, beta/dx = 4, of the Table 7.1 sweep before its open inputs were fixed) by each contact model it
 acts on, and fitted with `friction-law fit`. The sweeps resume from their results files. Written per
 input to the data folder: <input>.md (the table), <model>.dat (the numbers for the figure), and to
 the figure folder open_inputs_<input>.png. All data in SI units; the tables and figures convert for
