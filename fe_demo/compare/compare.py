@@ -125,7 +125,11 @@ def fit_scene_law(args, p_min, p_max, roughness, modulus, log):
     config["roughness"] = {"min": 0.9 * roughness, "max": 1.1 * roughness, "count": 2}
     config["modulus"] = {"min": 0.9 * modulus, "max": 1.1 * modulus, "count": 2}
     config["surfaces_per_point"] = 2
-    config["surface"]["grid_points"] = 128
+    # The scene law keeps the model and surfaces it was made with (statistical model, 1 um pixel,
+    # beta/dx = 4, common shapes), not the chapter 7 configuration that table_7_1.json now holds.
+    config["model"] = "statistical"
+    config["independent_surfaces"] = False
+    config["surface"] = {"grid_points": 128, "spacing": 1e-6, "correlation_over_spacing": 4}
     cfg = os.path.join(folder, "sweep.json")
     text = json.dumps(config, indent=2) + "\n"
     results = os.path.join(folder, "sweep_results.csv")
