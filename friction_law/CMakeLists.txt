@@ -41,9 +41,12 @@ target_link_libraries(friction-law PRIVATE friction_law_fit)
 file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/*.cpp)
 # The SIMD batch kernels: selects may compute both sides (no trapping math), and no fused
 # multiply-add, so that every target clone rounds alike (law_batch.cpp). No -march: the clones
-# are chosen at load time, and the library runs on any x86-64.
+# are chosen at load time, and the library runs on any x86-64. The stick/slip block also needs
+# sqrt as one instruction (no errno), to vectorise.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/law_batch.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/stick_slip_block.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off;-fno-math-errno")
 add_library(friction_law_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(friction_law_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Build-only links (header-only JSON, warning flags): an installed runtime needs neither.

@@ -4,6 +4,7 @@
 
 #include "friction_law/runtime/law.hpp"
 #include "friction_law/runtime/stick_slip.hpp"
+#include "friction_law/runtime/stick_slip_block.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,11 @@
 #include <string_view>
 
 using namespace friction_law::runtime;
+
+static_assert(stick_slip_block_size == batch_block_size, "the array call runs the law and the update in one block");
+static_assert(static_cast<int>(Branch::stick) == FRICTION_LAW_BRANCH_STICK &&
+              static_cast<int>(Branch::slip) == FRICTION_LAW_BRANCH_SLIP &&
+              static_cast<int>(Branch::open) == FRICTION_LAW_BRANCH_OPEN);
 
 // The handle: a Law, immutable once built.
 struct friction_law_law {
@@ -190,6 +196,57 @@ int update_point(int nfdir, const friction_law_contact& contact, const friction_
   return law.status;
 }
 
+// The points of a block into the update's lanes (components beyond NFDIR as 0).
+void load_lanes(int nfdir, const friction_law_stick_slip_input* in, const friction_law_slip_state* start, std::size_t m,
+                StickSlipBlockInput& l) noexcept {
+  for (std::size_t i = 0; i < m; ++i) {
+    l.open[i] = in[i].open != 0 ? 1.0 : 0.0;
+    l.pressure[i] = in[i].pressure;
+    l.increment0[i] = in[i].slip_increment[0];
+    l.increment1[i] = nfdir == 2 ? in[i].slip_increment[1] : 0.0;
+    l.elastic0[i] = start[i].elastic_slip[0];
+    l.elastic1[i] = nfdir == 2 ? start[i].elastic_slip[1] : 0.0;
+    l.accumulated[i] = start[i].accumulated_slip;
+    l.dissipation[i] = start[i].dissipation;
+    l.sliding[i] = start[i].sliding != 0 ? 1.0 : 0.0;
+  }
+}
+
+// The law's values of the block into the lanes (an open point's are evaluated but not read).
+void take_law(const BatchBlock& b, std::size_t m, StickSlipBlockInput& l) noexcept {
+  for (std::size_t i = 0; i < m; ++i) {
+    l.tau_s[i] = b.tau_s[i];
+    l.dtau_dp[i] = b.dtau_dp[i];
+    l.delta_l[i] = b.delta_l[i];
+    l.ddelta_dp[i] = b.ddelta_dp[i];
+  }
+}
+
+// Point i of the block's result as the C result (update_point's copy, from the lanes).
+void store_result(const StickSlipBlockOutput& r, std::size_t i, const LawAtPoint& law,
+                  friction_law_stick_slip_result& out) noexcept {
+  out.traction[0] = r.traction0[i];
+  out.traction[1] = r.traction1[i];
+  out.dtau_dgamma[0] = r.dtau_dgamma0[i];
+  out.dtau_dgamma[1] = r.dtau_dgamma1[i];
+  out.dtau_dgamma[2] = r.dtau_dgamma2[i];
+  out.dtau_dgamma[3] = r.dtau_dgamma3[i];
+  out.dtau_dp[0] = r.dtau_dp0[i];
+  out.dtau_dp[1] = r.dtau_dp1[i];
+  out.plastic_slip[0] = r.plastic0[i];
+  out.plastic_slip[1] = r.plastic1[i];
+  out.dissipation_increment = r.dissipation_increment[i];
+  out.mu_s = law.mu_s;
+  out.traction_limit = r.traction_limit[i];
+  out.state.elastic_slip[0] = r.elastic0[i];
+  out.state.elastic_slip[1] = r.elastic1[i];
+  out.state.accumulated_slip = r.accumulated[i];
+  out.state.dissipation = r.dissipation[i];
+  out.state.sliding = r.sliding[i] != 0.0 ? 1 : 0;
+  out.branch = static_cast<int>(r.branch[i]); // Branch and FRICTION_LAW_BRANCH_* agree (static_assert above)
+  out.law_status = law.status;
+}
+
 } // namespace
 
 extern "C" {
@@ -347,16 +404,21 @@ friction_law_stick_slip_array(const friction_law_law* law, int slip_directions, 
     return FRICTION_LAW_INVALID_ARGUMENT;
   if (n == 0) return FRICTION_LAW_OK;
   if (in == nullptr || start == nullptr || out == nullptr) return FRICTION_LAW_INVALID_ARGUMENT;
-  // The law in blocks through the runtime's batch path (one R_a and E: SIMD), then the update per
-  // point. Open points are evaluated too (at p = 0) but neither read nor counted.
+  // The law in blocks through the runtime's batch path (one R_a and E: SIMD), then the update in
+  // the same blocks (stick_slip_block.hpp); a point the block leaves to the scalar update (a failure
+  // or an extreme stretch) and a failed law take update_point. Open points are evaluated too but
+  // neither read nor counted.
   EvaluationCounters c;
   int first = FRICTION_LAW_OK;
   BatchBlock b;
-  double pressure[batch_block_size];
+  StickSlipBlockInput lanes;
+  StickSlipBlockOutput result;
   for (std::size_t i0 = 0; i0 < n; i0 += batch_block_size) {
     const std::size_t m = n - i0 < batch_block_size ? n - i0 : batch_block_size;
-    for (std::size_t i = 0; i < m; ++i) pressure[i] = reads_law(in[i0 + i]) ? in[i0 + i].pressure : 0.0;
-    law->law.evaluate_block(pressure, &contact->R_a, 0, &contact->E, 0, m, p, b);
+    load_lanes(slip_directions, in + i0, start + i0, m, lanes);
+    law->law.evaluate_block(lanes.pressure.data(), &contact->R_a, 0, &contact->E, 0, m, p, b);
+    take_law(b, m, lanes);
+    update_stick_slip_block(slip_directions, m, {contact->dynamic_ratio, contact->delta_min}, lanes, result);
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t k = i0 + i;
       LawAtPoint at;
@@ -364,7 +426,11 @@ friction_law_stick_slip_array(const friction_law_law* law, int slip_directions, 
         c.record(b.status[i]);
         at = law_at(b, i);
       }
-      const int s = update_point(slip_directions, *contact, in[k], start[k], at, out[k]);
+      int s = at.status;
+      if (s < 0 || result.scalar[i] != 0.0)
+        s = update_point(slip_directions, *contact, in[k], start[k], at, out[k]);
+      else
+        store_result(result, i, at, out[k]);
       if (status != nullptr) status[k] = s;
       if (s < 0 && first == FRICTION_LAW_OK) first = s;
     }
