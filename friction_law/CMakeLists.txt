@@ -41,12 +41,15 @@ target_link_libraries(friction-law PRIVATE friction_law_fit)
 file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/*.cpp)
 # The SIMD batch kernels: selects may compute both sides (no trapping math), and no fused
 # multiply-add, so that every target clone rounds alike (law_batch.cpp). No -march: the clones
-# are chosen at load time, and the library runs on any x86-64. The stick/slip block also needs
-# sqrt as one instruction (no errno), to vectorise.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/law_batch.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/stick_slip_block.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off;-fno-math-errno")
+# are chosen at load time, and the library runs on any x86-64. No errno from sqrt: the
+# stick/slip block vectorises only with sqrt as one instruction.
+# Source properties hold in this directory only: a target built elsewhere from these files
+# (tests/fuzz) sets them from the two cached variables.
+set(FRICTION_LAW_KERNEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/law_batch.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/runtime/stick_slip_block.cpp CACHE INTERNAL "SIMD kernel sources")
+set(FRICTION_LAW_KERNEL_OPTIONS "-fno-trapping-math;-ffp-contract=off;-fno-math-errno" CACHE INTERNAL
+  "compile options of the SIMD kernels")
+set_source_files_properties(${FRICTION_LAW_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${FRICTION_LAW_KERNEL_OPTIONS}")
 add_library(friction_law_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(friction_law_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Build-only links (header-only JSON, warning flags): an installed runtime needs neither.

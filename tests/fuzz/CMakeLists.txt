@@ -7,6 +7,8 @@
 file(GLOB FUZZ_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/friction_law/src/runtime/*.cpp
      ${PROJECT_SOURCE_DIR}/friction_law/src/capi/*.cpp ${PROJECT_SOURCE_DIR}/friction_law/interfaces/*.cpp)
 add_library(fuzz_plugin STATIC ${FUZZ_PLUGIN_SOURCES})
+# The kernels' rounding rules (no fused multiply-add) as in the library (friction_law/CMakeLists.txt).
+set_source_files_properties(${FRICTION_LAW_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${FRICTION_LAW_KERNEL_OPTIONS}")
 target_include_directories(fuzz_plugin PUBLIC ${PROJECT_SOURCE_DIR}/friction_law/include)
 target_link_libraries(fuzz_plugin PRIVATE nlohmann_json::nlohmann_json)
 

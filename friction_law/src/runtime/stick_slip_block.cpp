@@ -8,7 +8,6 @@
 // either) and -fno-math-errno (sqrt becomes one instruction; its argument is a sum of squares).
 #include "friction_law/runtime/stick_slip_block.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,14 +21,14 @@ constexpr double big = std::numeric_limits<double>::max();
 // std::isfinite as a comparison (NaN fails it), which vectorises.
 inline bool finite(double x) noexcept { return std::abs(x) <= big; }
 
-// Whether stick_slip.cpp's length() of (a, b) takes the plain formula: it does inside (1e-145,
-// 1e145), which the largest component inside [1e-140, 1e140] guarantees, and at a = b = 0 (hypot
-// gives the same 0). Elsewhere the point goes to the scalar path (a zero component is mapped to 1
-// by a select: GCC 12 if-converts a select, not a further '|').
+// Whether stick_slip.cpp's length() of (a, b) takes the plain formula, which it does inside
+// (1e-145, 1e145), and at a = b = 0 (hypot gives the same 0); elsewhere the point goes to the
+// scalar path. |a| + |b| lies in [len, sqrt(2) len]: inside [1e-144, 1e144] it puts len inside the
+// plain range. The tiny sums are those with x = 1e144 (|a| + |b|) in (0, 1), where x (1 - x) > 0:
+// tested so, without a '|' beside the zero test, which GCC 12 does not vectorise here.
 inline bool plain_length(double a, double b) noexcept {
-  const double m = std::max(std::abs(a), std::abs(b));
-  const double q = m == 0.0 ? 1.0 : m;
-  return (q >= 1e-140) & (q <= 1e140);
+  const double s = std::abs(a) + std::abs(b), x = s * 1e144;
+  return (s <= 1e144) & (x * (1.0 - x) <= 0.0);
 }
 
 // spring_at of stick_slip.cpp for every point, and whether its inputs are valid (valid_state,
@@ -76,8 +75,9 @@ inline __attribute__((always_inline)) void mark_scalar(std::size_t n, const Stic
                                                        StickSlipBlockOutput& __restrict out) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
     const double u0 = in.elastic0[i] + in.increment0[i], u1 = N == 2 ? in.elastic1[i] + in.increment1[i] : 0.0;
+    const double t0 = sp.k[i] * u0, t1 = sp.k[i] * u1;
     const bool plain_u = N == 1 || plain_length(u0, u1);
-    const bool plain_t = N == 1 || plain_length(sp.k[i] * u0, sp.k[i] * u1);
+    const bool plain_t = N == 1 || plain_length(t0, t1);
     const double branch = out.branch[i];
     const bool stick = branch == static_cast<double>(static_cast<int>(Branch::stick));
     const bool open = branch == static_cast<double>(static_cast<int>(Branch::open));
