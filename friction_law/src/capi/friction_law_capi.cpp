@@ -222,8 +222,31 @@ void take_law(const BatchBlock& b, std::size_t m, StickSlipBlockInput& l) noexce
   }
 }
 
+// reads_law of point i from its lanes.
+bool reads_law(const StickSlipBlockInput& l, std::size_t i) noexcept {
+  return (l.open[i] == 0.0) & !(l.pressure[i] <= 0.0);
+}
+
+// The counters of the block's closed points (the law is counted where the update reads it), in
+// one pass that GCC vectorises (64-bit counts beside the 64-bit lanes).
+void record_closed(const BatchBlock& b, const StickSlipBlockInput& l, std::size_t m, EvaluationCounters& c) noexcept {
+  std::uint64_t evaluations = 0, clamped = 0, extrapolated = 0, errors = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::uint64_t closed = reads_law(l, i) ? 1 : 0;
+    const std::uint64_t s = static_cast<std::uint64_t>(b.status[i]);
+    evaluations += closed;
+    clamped += s == static_cast<std::uint64_t>(Status::clamped) ? closed : 0;
+    extrapolated += s == static_cast<std::uint64_t>(Status::extrapolated) ? closed : 0;
+    errors += has_values(static_cast<Status>(s)) ? 0 : closed;
+  }
+  c.evaluations += evaluations;
+  c.clamped += clamped;
+  c.extrapolated += extrapolated;
+  c.errors += errors;
+}
+
 // Point i of the block's result as the C result (update_point's copy, from the lanes).
-void store_result(const StickSlipBlockOutput& r, std::size_t i, const LawAtPoint& law,
+void store_result(const StickSlipBlockOutput& r, std::size_t i, double mu_s, int law_status,
                   friction_law_stick_slip_result& out) noexcept {
   out.traction[0] = r.traction0[i];
   out.traction[1] = r.traction1[i];
@@ -236,7 +259,7 @@ void store_result(const StickSlipBlockOutput& r, std::size_t i, const LawAtPoint
   out.plastic_slip[0] = r.plastic0[i];
   out.plastic_slip[1] = r.plastic1[i];
   out.dissipation_increment = r.dissipation_increment[i];
-  out.mu_s = law.mu_s;
+  out.mu_s = mu_s;
   out.traction_limit = r.traction_limit[i];
   out.state.elastic_slip[0] = r.elastic0[i];
   out.state.elastic_slip[1] = r.elastic1[i];
@@ -244,7 +267,7 @@ void store_result(const StickSlipBlockOutput& r, std::size_t i, const LawAtPoint
   out.state.dissipation = r.dissipation[i];
   out.state.sliding = r.sliding[i] != 0.0 ? 1 : 0;
   out.branch = static_cast<int>(r.branch[i]); // Branch and FRICTION_LAW_BRANCH_* agree (static_assert above)
-  out.law_status = law.status;
+  out.law_status = law_status;
 }
 
 } // namespace
@@ -419,18 +442,15 @@ friction_law_stick_slip_array(const friction_law_law* law, int slip_directions, 
     law->law.evaluate_block(lanes.pressure.data(), &contact->R_a, 0, &contact->E, 0, m, p, b);
     take_law(b, m, lanes);
     update_stick_slip_block(slip_directions, m, {contact->dynamic_ratio, contact->delta_min}, lanes, result);
+    record_closed(b, lanes, m, c);
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t k = i0 + i;
-      LawAtPoint at;
-      if (reads_law(in[k])) {
-        c.record(b.status[i]);
-        at = law_at(b, i);
-      }
-      int s = at.status;
+      const bool reads = reads_law(lanes, i);
+      int s = reads ? to_code(b.status[i]) : FRICTION_LAW_OK;
       if (s < 0 || result.scalar[i] != 0.0)
-        s = update_point(slip_directions, *contact, in[k], start[k], at, out[k]);
+        s = update_point(slip_directions, *contact, in[k], start[k], reads ? law_at(b, i) : LawAtPoint{}, out[k]);
       else
-        store_result(result, i, at, out[k]);
+        store_result(result, i, reads ? b.mu_s[i] : 0.0, s, out[k]);
       if (status != nullptr) status[k] = s;
       if (s < 0 && first == FRICTION_LAW_OK) first = s;
     }
