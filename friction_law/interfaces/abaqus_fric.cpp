@@ -34,51 +34,40 @@ void fail(double* pnewdt, const char* message) noexcept {
   if (!(*pnewdt <= cut_back)) *pnewdt = cut_back;
 }
 
-// What FRIC writes back, gathered first so that nothing is written unless every value is finite.
-struct FricOutputs {
-  double tau[2], ddtddp[2], dslip[2], ddtddg[4], statev[5];
-  double sed, sfd;
-};
-
-FricOutputs outputs_of(int n, const friction_law_stick_slip_result& r) noexcept {
-  FricOutputs o{};
+// Writes the result into FRIC's outputs if every value is finite, else writes nothing and returns
+// false. The stick/slip result is finite, but SED (a product of traction and elastic slip) can
+// overflow. The values are summed (to test them) in one expression before any is written: read back
+// from a staging struct, GCC 12 loaded pairs of them as 16-byte words right after storing them one by
+// one, and each such load waited for both stores.
+template <int N>
+bool write_outputs(const friction_law_stick_slip_result& r, double* tau, double* ddtddg, double* ddtddp, double* dslip,
+                   double* sed, double* sfd, double* statev) noexcept {
   double energy = 0.0;
-  for (int i = 0; i < n; ++i) {
-    o.tau[i] = r.traction[i];
-    o.ddtddp[i] = r.dtau_dp[i];
-    o.dslip[i] = r.plastic_slip[i];
-    o.statev[i] = r.state.elastic_slip[i];
-    energy += r.traction[i] * r.state.elastic_slip[i];
-    for (int j = 0; j < n; ++j) o.ddtddg[j * n + i] = r.dtau_dgamma[i * 2 + j]; // DDTDDG(i,j), column-major
+  for (int i = 0; i < N; ++i) energy += r.traction[i] * r.state.elastic_slip[i];
+  const double sed_value = 0.5 * energy; // elastic energy of the tangential spring at the end [J/m^2]
+  const double sliding = r.state.sliding ? 1.0 : 0.0;
+  double sum = sed_value + r.dissipation_increment;
+  for (int i = 0; i < N; ++i) sum += r.traction[i] + r.dtau_dp[i] + r.plastic_slip[i];
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) sum += r.dtau_dgamma[i * 2 + j]; // DDTDDG(i,j), column-major
+  for (int i = 0; i < N; ++i) sum += r.state.elastic_slip[i];
+  sum += sliding;
+  sum += r.state.accumulated_slip;
+  sum += r.state.dissipation;
+  if (!std::isfinite(sum)) return false; // a NaN or inf term, or an overflowing sum: either is unusable
+  for (int i = 0; i < N; ++i) {
+    tau[i] = r.traction[i];
+    ddtddp[i] = r.dtau_dp[i];
+    dslip[i] = r.plastic_slip[i];
+    statev[i] = r.state.elastic_slip[i];
+    for (int j = 0; j < N; ++j) ddtddg[j * N + i] = r.dtau_dgamma[i * 2 + j];
   }
-  o.statev[n] = r.state.sliding ? 1.0 : 0.0;
-  o.statev[n + 1] = r.state.accumulated_slip;
-  o.statev[n + 2] = r.state.dissipation;
-  o.sed = 0.5 * energy;            // elastic energy of the tangential spring at the end [J/m^2]
-  o.sfd = r.dissipation_increment; // frictional dissipation of the increment [J/m^2]
-  return o;
-}
-
-// The stick/slip result is finite, but SED (a product of traction and elastic slip) can overflow.
-bool all_finite(int n, const FricOutputs& o) noexcept {
-  double sum = o.sed + o.sfd;
-  for (int i = 0; i < n; ++i) sum += o.tau[i] + o.ddtddp[i] + o.dslip[i];
-  for (int i = 0; i < n * n; ++i) sum += o.ddtddg[i];
-  for (int i = 0; i < n + 3; ++i) sum += o.statev[i];
-  return std::isfinite(sum); // a NaN or inf term, or an overflowing sum: either is unusable
-}
-
-void write_outputs(int n, const FricOutputs& o, double* tau, double* ddtddg, double* ddtddp, double* dslip, double* sed,
-                   double* sfd, double* statev) noexcept {
-  for (int i = 0; i < n; ++i) {
-    tau[i] = o.tau[i];
-    ddtddp[i] = o.ddtddp[i];
-    dslip[i] = o.dslip[i];
-  }
-  for (int i = 0; i < n * n; ++i) ddtddg[i] = o.ddtddg[i];
-  for (int i = 0; i < n + 3; ++i) statev[i] = o.statev[i];
-  *sed = o.sed;
-  *sfd = o.sfd;
+  statev[N] = sliding;
+  statev[N + 1] = r.state.accumulated_slip;
+  statev[N + 2] = r.state.dissipation;
+  *sed = sed_value;
+  *sfd = r.dissipation_increment; // frictional dissipation of the increment [J/m^2]
+  return true;
 }
 
 } // namespace
@@ -125,8 +114,8 @@ fric_(int* lm, double* tau, double* ddtddg, double* ddtddp, double* dslip, doubl
                      : friction_law_status_name(status));
     return;
   }
-  const FricOutputs o = outputs_of(n, r);
-  if (!all_finite(n, o)) return fail(pnewdt, "a non-finite result (SED or a tangent overflowed); nothing was written");
-  write_outputs(n, o, tau, ddtddg, ddtddp, dslip, sed, sfd, statev);
+  const bool written = n == 1 ? write_outputs<1>(r, tau, ddtddg, ddtddp, dslip, sed, sfd, statev)
+                              : write_outputs<2>(r, tau, ddtddg, ddtddp, dslip, sed, sfd, statev);
+  if (!written) return fail(pnewdt, "a non-finite result (SED or a tangent overflowed); nothing was written");
   *lm = 0; // relative motion with TAU and tangents given (stick included)
 }
