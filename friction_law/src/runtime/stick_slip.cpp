@@ -69,9 +69,11 @@ double length(int n, const Vec& u) noexcept {
   return len > 1e-145 && len < 1e145 ? len : std::hypot(u[0], u[1]);
 }
 
+// The three results below fill a freshly initialised StickSlipResult (every field zero, the branch
+// open) and write only what differs from it.
+
 // Opening releases the spring: zero traction, zero elastic slip, history sums kept.
 void open_result(const SlipState& start, StickSlipResult& r) noexcept {
-  r = StickSlipResult{};
   r.state.accumulated_slip = start.accumulated_slip;
   r.state.dissipation = start.dissipation;
   r.branch = Branch::open;
@@ -92,7 +94,6 @@ void limit_stick_traction(int n, double tau_lim, Vec& traction) noexcept {
 }
 
 void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start, StickSlipResult& r) noexcept {
-  r = StickSlipResult{};
   for (int i = 0; i < n; ++i) {
     r.traction[i] = sp.k * u[i];
     r.dtau_dgamma[i * 2 + i] = sp.k;
@@ -110,7 +111,6 @@ void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start,
 // the rest of u is plastic slip. d tau/d Delta gamma = tau_lim/|u| (I - n n) (zero in 1D).
 void slip_result(int n, const Spring& sp, const Vec& u, double u_len, const SlipState& start,
                  StickSlipResult& r) noexcept {
-  r = StickSlipResult{};
   const double slip = u_len - sp.slip_limit; // > 0 on this branch
   const double scale = sp.tau_lim / u_len;
   Vec dir{};
