@@ -69,14 +69,13 @@ double length(int n, const Vec& u) noexcept {
   return len > 1e-145 && len < 1e145 ? len : std::hypot(u[0], u[1]);
 }
 
-// The three results below fill a freshly initialised StickSlipResult (every field zero, the branch
-// open) and write only what differs from it.
+// The three results below are built member by member in one aggregate initialisation: a result
+// first value-initialised and then filled made GCC 12 clear its 144 bytes with `rep stos`, whose
+// start-up took a quarter of the update.
 
 // Opening releases the spring: zero traction, zero elastic slip, history sums kept.
-void open_result(const SlipState& start, StickSlipResult& r) noexcept {
-  r.state.accumulated_slip = start.accumulated_slip;
-  r.state.dissipation = start.dissipation;
-  r.branch = Branch::open;
+StickSlipResult open_result(const SlipState& start) noexcept {
+  return {{}, {}, {}, {}, 0.0, 0.0, SlipState{{}, start.accumulated_slip, start.dissipation, false}, Branch::open};
 }
 
 // |tau| <= tau_lim on the stick branch: k u_len <= k slip_limit = tau_lim holds in exact arithmetic,
@@ -93,41 +92,78 @@ void limit_stick_traction(int n, double tau_lim, Vec& traction) noexcept {
   for (int i = 0; i < n; ++i) traction[i] *= scale;
 }
 
-void stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start, StickSlipResult& r) noexcept {
+StickSlipResult stick_result(int n, const Spring& sp, const Vec& u, const SlipState& start) noexcept {
+  Vec traction{}, dtau_dp{}, elastic{};
+  std::array<double, 4> dtau_dgamma{};
   for (int i = 0; i < n; ++i) {
-    r.traction[i] = sp.k * u[i];
-    r.dtau_dgamma[i * 2 + i] = sp.k;
-    r.dtau_dp[i] = sp.dk_dp * u[i];
-    r.state.elastic_slip[i] = u[i];
+    traction[i] = sp.k * u[i];
+    dtau_dgamma[i * 2 + i] = sp.k;
+    dtau_dp[i] = sp.dk_dp * u[i];
+    elastic[i] = u[i];
   }
-  limit_stick_traction(n, sp.tau_lim, r.traction);
-  r.traction_limit = sp.tau_lim;
-  r.state.accumulated_slip = start.accumulated_slip;
-  r.state.dissipation = start.dissipation;
-  r.branch = Branch::stick;
+  limit_stick_traction(n, sp.tau_lim, traction);
+  return {traction,
+          dtau_dgamma,
+          dtau_dp,
+          {},
+          0.0,
+          sp.tau_lim,
+          SlipState{elastic, start.accumulated_slip, start.dissipation, false},
+          Branch::stick};
 }
 
 // Radial return: tau = tau_lim n, n = u/|u|; the spring stays stretched to the slip limit along n and
 // the rest of u is plastic slip. d tau/d Delta gamma = tau_lim/|u| (I - n n) (zero in 1D).
-void slip_result(int n, const Spring& sp, const Vec& u, double u_len, const SlipState& start,
-                 StickSlipResult& r) noexcept {
+StickSlipResult slip_result(int n, const Spring& sp, const Vec& u, double u_len, const SlipState& start) noexcept {
   const double slip = u_len - sp.slip_limit; // > 0 on this branch
   const double scale = sp.tau_lim / u_len;
   Vec dir{};
   for (int i = 0; i < n; ++i) dir[i] = u[i] / u_len;
+  Vec traction{}, dtau_dp{}, plastic{}, elastic{};
+  std::array<double, 4> dtau_dgamma{};
   for (int i = 0; i < n; ++i) {
-    r.traction[i] = sp.tau_lim * dir[i];
-    for (int j = 0; j < n; ++j) r.dtau_dgamma[i * 2 + j] = scale * ((i == j ? 1.0 : 0.0) - dir[i] * dir[j]);
-    r.dtau_dp[i] = sp.dtau_lim_dp * dir[i];
-    r.plastic_slip[i] = slip * dir[i];
-    r.state.elastic_slip[i] = sp.slip_limit * dir[i];
+    traction[i] = sp.tau_lim * dir[i];
+    for (int j = 0; j < n; ++j) dtau_dgamma[i * 2 + j] = scale * ((i == j ? 1.0 : 0.0) - dir[i] * dir[j]);
+    dtau_dp[i] = sp.dtau_lim_dp * dir[i];
+    plastic[i] = slip * dir[i];
+    elastic[i] = sp.slip_limit * dir[i];
   }
-  r.dissipation_increment = sp.tau_lim * slip;
-  r.traction_limit = sp.tau_lim;
-  r.state.accumulated_slip = start.accumulated_slip + slip;
-  r.state.dissipation = start.dissipation + r.dissipation_increment;
-  r.state.sliding = true;
-  r.branch = Branch::slip;
+  const double dissipated = sp.tau_lim * slip;
+  return {traction,
+          dtau_dgamma,
+          dtau_dp,
+          plastic,
+          dissipated,
+          sp.tau_lim,
+          SlipState{elastic, start.accumulated_slip + slip, start.dissipation + dissipated, true},
+          Branch::slip};
+}
+
+// The result of a closed contact: the spring, the stretch and the branch.
+StickSlipResult closed_result(int n, const StickSlipInput& in, const SlipState& start,
+                              const StickSlipSettings& settings) noexcept {
+  const Spring sp = spring_at(in.law, start.sliding, settings);
+  Vec u{};
+  for (int i = 0; i < n; ++i) u[i] = start.elastic_slip[i] + in.slip_increment[i];
+  const double u_len = length(n, u);
+  return u_len <= sp.slip_limit ? stick_result(n, sp, u, start) : slip_result(n, sp, u, u_len, start);
+}
+
+// out = r field by field. A struct copy loads the flag bytes (sliding, branch) and their neighbour
+// as one 16-byte word right after they were stored one by one, and waits for those stores to
+// drain (a store-forwarding stall).
+void copy_result(const StickSlipResult& r, StickSlipResult& out) noexcept {
+  out.traction = r.traction;
+  out.dtau_dgamma = r.dtau_dgamma;
+  out.dtau_dp = r.dtau_dp;
+  out.plastic_slip = r.plastic_slip;
+  out.dissipation_increment = r.dissipation_increment;
+  out.traction_limit = r.traction_limit;
+  out.state.elastic_slip = r.state.elastic_slip;
+  out.state.accumulated_slip = r.state.accumulated_slip;
+  out.state.dissipation = r.state.dissipation;
+  out.state.sliding = r.state.sliding;
+  out.branch = r.branch;
 }
 
 bool all_finite(const StickSlipResult& r) noexcept {
@@ -163,21 +199,10 @@ UpdateStatus update_stick_slip(int n, const StickSlipInput& in, const SlipState&
                                const StickSlipSettings& settings) noexcept {
   if ((n != 1 && n != 2) || !valid_settings(settings) || !valid_state(n, start) || !valid_input(n, in))
     return UpdateStatus::invalid_input;
-  StickSlipResult r; // built aside so that a failure leaves `out` untouched
-  if (is_open(in)) {
-    open_result(start, r);
-  } else {
-    const Spring sp = spring_at(in.law, start.sliding, settings);
-    Vec u{};
-    for (int i = 0; i < n; ++i) u[i] = start.elastic_slip[i] + in.slip_increment[i];
-    const double u_len = length(n, u);
-    if (u_len <= sp.slip_limit)
-      stick_result(n, sp, u, start, r);
-    else
-      slip_result(n, sp, u, u_len, start, r);
-  }
+  // Built aside so that a failure leaves `out` untouched.
+  const StickSlipResult r = is_open(in) ? open_result(start) : closed_result(n, in, start, settings);
   if (!all_finite(r)) return UpdateStatus::numerical_error;
-  out = r;
+  copy_result(r, out);
   return UpdateStatus::ok;
 }
 
