@@ -193,7 +193,9 @@ FRICTION_LAW_API int friction_law_stick_slip(const friction_law_law* law, int sl
                                              const friction_law_slip_state* start, friction_law_stick_slip_result* out,
                                              friction_law_counters* counters);
 
-/* n points, each the scalar call with the law evaluated in SIMD blocks (one R_a and E): branches
+/* n points, each the scalar call with the law and the update evaluated in SIMD blocks (one R_a and
+ * E; the update equals the scalar one bit for bit given the same law values, so only the law's
+ * SIMD exp/log make a difference): branches
  * and statuses equal, values within 1e-13 of the scalar call's relative to their group (tractions
  * to the limit, slips to the largest slip, the dissipation to limit x largest slip; 1e-11 where the
  * law is extrapolated; docs/performance-runtime.md).
