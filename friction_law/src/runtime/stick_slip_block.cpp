@@ -1,6 +1,6 @@
 // The stick/slip update over a block of points (stick_slip_block.hpp): stick_slip.cpp's arithmetic
-// operation by operation, with both branches computed and selected, so that GCC vectorises the loop
-// and every point it keeps equals the scalar update bit for bit.
+// operation by operation, with both branches computed and selected, so that GCC vectorises the
+// loops and every point they keep equals the scalar update bit for bit.
 //
 // Compiled like law_batch.cpp: three target clones (AVX-512, AVX2, the x86-64 baseline) picked at
 // load time, -fno-trapping-math (both sides of a select are computed, the discarded side may divide
@@ -32,13 +32,13 @@ inline bool plain_length(double a, double b) noexcept {
 }
 
 // spring_at of stick_slip.cpp for every point, and whether its inputs are valid (valid_state,
-// valid_input): a loop of its own, as GCC 12 if-converts neither loop when they are one.
+// valid_input; components beyond NFDIR are 0 in the lanes): a loop of its own, as GCC 12
+// if-converts neither loop when they are one.
 struct Springs {
   template <class T> using Lanes = std::array<T, stick_slip_block_size>;
   Lanes<double> k, dk_dp, slip_limit, tau_lim, dtau_lim_dp, valid;
 };
 
-template <int N>
 inline __attribute__((always_inline)) void springs_of(std::size_t n, const StickSlipSettings& settings,
                                                       const StickSlipBlockInput& __restrict in,
                                                       Springs& __restrict sp) noexcept {
@@ -169,7 +169,7 @@ inline __attribute__((always_inline)) void update_lanes(std::size_t n, const Sti
 FRICTION_LAW_CLONES void update_1d(std::size_t n, const StickSlipSettings& settings, const StickSlipBlockInput& in,
                                    StickSlipBlockOutput& out) noexcept {
   Springs sp;
-  springs_of<1>(n, settings, in, sp);
+  springs_of(n, settings, in, sp);
   update_lanes<1>(n, in, sp, out);
   mark_scalar<1>(n, in, sp, out);
 }
@@ -177,7 +177,7 @@ FRICTION_LAW_CLONES void update_1d(std::size_t n, const StickSlipSettings& setti
 FRICTION_LAW_CLONES void update_2d(std::size_t n, const StickSlipSettings& settings, const StickSlipBlockInput& in,
                                    StickSlipBlockOutput& out) noexcept {
   Springs sp;
-  springs_of<2>(n, settings, in, sp);
+  springs_of(n, settings, in, sp);
   update_lanes<2>(n, in, sp, out);
   mark_scalar<2>(n, in, sp, out);
 }
