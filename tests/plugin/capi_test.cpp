@@ -398,6 +398,47 @@ TEST(CApi, StickSlipArrayMatchesScalarCalls) {
   }
 }
 
+// With the Coulomb law the batch's law values are the scalar ones bit for bit (no exp or log), so
+// the array call's update in SIMD blocks must give the scalar call's results bit for bit: stick,
+// slip, open, a stretch of exactly zero, stretches of 1e-160 m and 1e150 m (the scalar update takes
+// hypot there, and the block hands them back), and failures that keep the old output.
+TEST(CApi, StickSlipArrayWithCoulombEqualsScalarCallsBitForBit) {
+  Handle h(coulomb_file);
+  friction_law_contact c;
+  friction_law_contact_init(&c, R_a, E);
+  c.dynamic_ratio = 0.6;
+  const std::size_t n = 300; // two full blocks and a remainder
+  std::vector<friction_law_stick_slip_input> in(n);
+  std::vector<friction_law_slip_state> start(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i);
+    const double dg = 3e-6 * std::sin(0.71 * x);
+    in[i] = {1e2 * std::pow(10.0, 6.0 * x / n), {dg, -0.7 * dg}, i % 31 == 0};
+    start[i] = {{0.4e-6 * std::cos(x), 0.2e-6}, 1e-7, 1e-3, static_cast<int>(i % 3 == 0)};
+  }
+  in[7].slip_increment[0] = -start[7].elastic_slip[0];
+  in[7].slip_increment[1] = -start[7].elastic_slip[1]; // u = 0
+  start[8].elastic_slip[0] = start[8].elastic_slip[1] = 0.0;
+  in[8].slip_increment[0] = in[8].slip_increment[1] = 1e-160;
+  in[9].slip_increment[0] = 1e150;
+  start[10].accumulated_slip = -1.0;                                   // invalid state
+  in[11].pressure = std::numeric_limits<double>::infinity();           // invalid input
+  in[12].slip_increment[1] = std::numeric_limits<double>::quiet_NaN(); // invalid in 2D only
+  for (int nf = 1; nf <= 2; ++nf) {
+    std::vector<friction_law_stick_slip_result> out(n, blank_result());
+    std::vector<int> status(n);
+    friction_law_stick_slip_array(h.law, nf, &c, n, in.data(), start.data(), out.data(), status.data(), nullptr);
+    for (std::size_t i = 0; i < n; ++i) {
+      auto r = blank_result();
+      EXPECT_EQ(friction_law_stick_slip(h.law, nf, &c, &in[i], &start[i], &r, nullptr), status[i]) << nf << " " << i;
+      EXPECT_TRUE(same(r, out[i])) << "NFDIR " << nf << ", point " << i;
+    }
+    EXPECT_LT(status[10], 0);
+    EXPECT_LT(status[11], 0);
+    EXPECT_EQ(status[12] < 0, nf == 2);
+  }
+}
+
 TEST(CApi, BadArgumentsLeaveOutputsUntouched) {
   Handle h(coulomb_file);
   friction_law_contact c;
