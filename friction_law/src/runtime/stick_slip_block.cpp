@@ -166,31 +166,25 @@ inline __attribute__((always_inline)) void update_lanes(std::size_t n, const Sti
   }
 }
 
-FRICTION_LAW_CLONES void update_1d(std::size_t n, const StickSlipSettings& settings, const StickSlipBlockInput& in,
-                                   StickSlipBlockOutput& out) noexcept {
+// The three loops, compiled once per target clone; NFDIR selects the loops' instantiation.
+FRICTION_LAW_CLONES void update_block(int slip_directions, std::size_t n, const StickSlipSettings& settings,
+                                      const StickSlipBlockInput& in, StickSlipBlockOutput& out) noexcept {
   Springs sp;
   springs_of(n, settings, in, sp);
-  update_lanes<1>(n, in, sp, out);
-  mark_scalar<1>(n, in, sp, out);
-}
-
-FRICTION_LAW_CLONES void update_2d(std::size_t n, const StickSlipSettings& settings, const StickSlipBlockInput& in,
-                                   StickSlipBlockOutput& out) noexcept {
-  Springs sp;
-  springs_of(n, settings, in, sp);
-  update_lanes<2>(n, in, sp, out);
-  mark_scalar<2>(n, in, sp, out);
+  if (slip_directions == 1) {
+    update_lanes<1>(n, in, sp, out);
+    mark_scalar<1>(n, in, sp, out);
+  } else {
+    update_lanes<2>(n, in, sp, out);
+    mark_scalar<2>(n, in, sp, out);
+  }
 }
 
 } // namespace
 
 void update_stick_slip_block(int slip_directions, std::size_t n, const StickSlipSettings& settings,
                              const StickSlipBlockInput& in, StickSlipBlockOutput& out) noexcept {
-  if (n > stick_slip_block_size) n = stick_slip_block_size;
-  if (slip_directions == 1)
-    update_1d(n, settings, in, out);
-  else
-    update_2d(n, settings, in, out);
+  update_block(slip_directions, n < stick_slip_block_size ? n : stick_slip_block_size, settings, in, out);
 }
 
 } // namespace friction_law::runtime
