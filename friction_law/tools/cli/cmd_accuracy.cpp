@@ -1,5 +1,6 @@
 // friction-law accuracy: the error of each law kind against the direct model (the tiers of docs/performance.md).
 #include "cli/command.hpp"
+#include "cli/law_options.hpp"
 
 #include "friction_law/fit/law_accuracy.hpp"
 
@@ -12,10 +13,16 @@ namespace {
 
 using namespace friction_law::fit;
 
+std::vector<std::string> comma_separated(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+  return items;
+}
+
 std::vector<std::size_t> table_sizes(const std::string& text) {
   std::vector<std::size_t> sizes;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
+  for (const std::string& item : comma_separated(text)) {
     const auto v = parse_whole_number(item);
     if (!v || !NumberRange::closed(2, 64).contains(*v) || *v != static_cast<std::size_t>(*v))
       throw UsageError("invalid --tables = '" + text + "': '" + item + "' is not a whole number in [2, 64]");
@@ -73,6 +80,14 @@ Report compute(const Arguments& a) {
            {config.roughness.min, config.roughness.max},
            {config.modulus.min, config.modulus.max}};
   add_kind(out, kinds, "coulomb", runtime::Law(h, runtime::CoulombLaw(coulomb_mu)), points, direct, 0.0);
+  if (a.has("law-files")) {
+    for (const auto& file : comma_separated(a.text("law-files"))) {
+      const runtime::Law law = load_law_file(file);
+      add_kind(out, kinds, law.header().name.empty() ? file : law.header().name, law, points, direct, 0.0);
+    }
+    out.add_series("kinds", kinds, "error statistics of every law kind against the direct model");
+    return out;
+  }
   start = std::chrono::steady_clock::now();
   const runtime::Law power = power_law_from_model(config, 8, threads);
   add_kind(out, kinds, "power-law", power, points, direct, seconds_since(start));
@@ -99,6 +114,8 @@ int run_accuracy(std::span<const std::string> args) {
   a.add_number("points", "", "random points", NumberRange::closed(1, 1e7), 10000);
   a.add_number("seed", "", "seed of the random points", NumberRange::closed(0, 9007199254740992.0), 1);
   a.add_text("tables", "table sizes (nodes per axis), comma-separated", "4,8,16,32");
+  a.add_text("law-files", "law files (comma-separated) to measure instead of the power law and tables built from the "
+                          "model, e.g. the shipped laws fitted on a sweep of this configuration");
   a.add_number("coulomb-mu", "-", "coefficient of the Coulomb baseline", NumberRange::positive(), 0.3);
   a.add_number("threads", "", "worker threads (0 = all cores)", NumberRange::closed(0, 1024), 0);
   return execute(a, args, compute);

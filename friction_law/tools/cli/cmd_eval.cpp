@@ -2,8 +2,10 @@
 #include "cli/command.hpp"
 #include "cli/law_options.hpp"
 
+#include "friction_law/errors/input_error.hpp"
 #include "friction_law/fit/direct_law.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +29,34 @@ void add_values(Report& out, const runtime::Evaluation& e) {
   out.add("dtau_dp", e.dtau_dp, "-", "d tau_s / d p_n");
   out.add("ddelta_dp", e.ddelta_dp, "m/Pa", "d delta_l / d p_n");
   out.add("in_range", e.in_range, "the point lies inside the validity box");
+}
+
+// A fitted law may give δ_l a smaller box than the law's (fit.delta_l.valid_box, written by
+// `fit --box-from tau_s`): the rows where the contact model's δ_l is valid. Absent: none.
+std::optional<runtime::ValidityBox> delta_l_box(const runtime::Law& law) {
+  if (law.header().fit_json.empty()) return std::nullopt;
+  const auto fit = nlohmann::json::parse(law.header().fit_json);
+  const auto* box = fit.contains("delta_l") && fit["delta_l"].is_object() && fit["delta_l"].contains("valid_box")
+                        ? &fit["delta_l"]["valid_box"]
+                        : nullptr;
+  if (!box) return std::nullopt;
+  auto interval = [&](const char* axis) {
+    return runtime::Interval{(*box).at(axis).at("min").get<double>(), (*box).at(axis).at("max").get<double>()};
+  };
+  return runtime::ValidityBox{interval("p_n"), interval("R_a"), interval("E")};
+}
+
+void add_delta_l_validity(Report& out, const runtime::Law& law, double p, double ra, double E) {
+  const auto box = delta_l_box(law);
+  if (!box) return;
+  const bool inside = box->contains(p, ra, E);
+  out.add("delta_l_in_range", inside, "the point lies inside delta_l's own validity box (fit.delta_l.valid_box)");
+  if (!inside)
+    out.add_warning("delta_l: the point lies outside the box where the contact model's delta_l was valid at every "
+                    "sampled point (fit.delta_l.valid_box, p_n up to " +
+                    format_number(box->p_n.max) +
+                    " Pa); above it the spots merge and delta_l tends to the size of the contact patch "
+                    "(docs/theory/full-contact.md)");
 }
 
 // The direct tier: the model of a sweep configuration at the point (fit/direct_law.hpp).
@@ -57,6 +87,7 @@ Report compute(const Arguments& a) {
   if (!runtime::has_values(e.status)) throw std::runtime_error(evaluation_failure(law, e, p, ra, E));
   Report out;
   add_values(out, e);
+  add_delta_l_validity(out, law, p, ra, E);
   if (!law.has_limiting_displacement()) out.add_warning("the law defines no limiting displacement (delta_l = 0)");
   out.add("status", std::string(runtime::status_name(e.status)), "ok, clamped or extrapolated");
   out.add("policy", std::string(runtime::policy_name(policy)), "out-of-range policy applied");

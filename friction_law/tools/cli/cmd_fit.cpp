@@ -2,11 +2,14 @@
 #include "cli/command.hpp"
 
 #include "friction_law/fit/power_law_fit.hpp"
+#include "friction_law/fit/sweep_table.hpp"
 #include "friction_law/model/input_error.hpp"
 #include "friction_law/runtime/law.hpp"
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
+#include <optional>
 
 namespace friction_law::cli {
 namespace {
@@ -127,28 +130,116 @@ runtime::PowerLawTerm term_of(const PowerLawFitResult& f) {
   return {f.coefficient, f.exponents[0], f.exponents[1], f.exponents[2]};
 }
 
-// The whole-box fits of τ_s and δ_l as a power-law law file (docs/law-file.md), valid over the
-// sweep's box, with the fit statistics and where it came from.
-void write_law_file(const Arguments& a, const std::vector<SweepRow>& rows, const PowerLawFitResult& tau,
-                    const PowerLawFitResult& delta) {
-  runtime::LawHeader h;
-  h.name = a.text("name");
-  h.description =
-      "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares over sweep results '" + a.text("results") + "'";
+// The box spanned by the rows' grid values.
+runtime::ValidityBox box_of(const std::vector<SweepRow>& rows) {
   auto range = [&](auto member) {
     runtime::Interval i{rows.front().*member, rows.front().*member};
     for (const auto& r : rows) i.min = std::min(i.min, r.*member), i.max = std::max(i.max, r.*member);
     return i;
   };
-  h.box = {range(&SweepRow::pressure), range(&SweepRow::roughness), range(&SweepRow::modulus)};
-  h.fit_json = nlohmann::json{{"tau_s", law_json(tau)}, {"delta_l", law_json(delta)}}.dump();
+  return {range(&SweepRow::pressure), range(&SweepRow::roughness), range(&SweepRow::modulus)};
+}
+
+nlohmann::json box_json(const runtime::ValidityBox& b) {
+  auto interval = [](const runtime::Interval& i) { return nlohmann::json{{"min", i.min}, {"max", i.max}}; };
+  return {{"p_n", interval(b.p_n)}, {"R_a", interval(b.R_a)}, {"E", interval(b.E)}};
+}
+
+// δ_l's own box: the rows' R_a and E ranges, and p_n up to the highest pressure at and below which
+// every row is valid for δ_l, so that δ_l was valid at every sampled point of it. (Spots merge at
+// a pressure that depends on R_a and E, so the rows valid for δ_l do not fill a box.) None when
+// even the lowest pressure has an invalid row.
+std::optional<runtime::ValidityBox> delta_l_box(const std::vector<SweepRow>& rows) {
+  double lowest_invalid = std::numeric_limits<double>::infinity();
+  for (const auto& r : rows)
+    if (!r.limiting_displacement_valid) lowest_invalid = std::min(lowest_invalid, r.pressure);
+  std::vector<SweepRow> below;
+  for (const auto& r : rows)
+    if (r.pressure < lowest_invalid) below.push_back(r);
+  if (below.empty()) return std::nullopt;
+  runtime::ValidityBox box = box_of(rows);
+  box.p_n = box_of(below).p_n;
+  return box;
+}
+
+// Which rows span the law's validity box (--box-from): those valid for both quantities (the
+// default), or those valid for F_s (τ_s), the law's main quantity; then δ_l's own box
+// (delta_l_box) is written as fit.delta_l.valid_box, and `eval` reports it (delta_l_in_range).
+struct LawBoxes {
+  runtime::ValidityBox law;
+  std::optional<runtime::ValidityBox> delta_l;
+};
+
+LawBoxes law_boxes(const Arguments& a, const std::vector<SweepRow>& rows, InvalidRows policy) {
+  const std::string from = a.text("box-from");
+  if (from != "both" && from != "tau_s") throw UsageError("invalid --box-from = '" + from + "': must be both or tau_s");
+  const bool drop = policy == InvalidRows::drop;
+  std::vector<SweepRow> law_rows;
+  for (const auto& r : rows)
+    if (!drop || (from == "tau_s" ? r.friction_force_valid : valid_row(r))) law_rows.push_back(r);
+  if (law_rows.empty())
+    throw UsageError("no sweep row is valid for " + std::string(from == "tau_s" ? "F_s" : "both F_s and delta_l") +
+                     ": no law file written");
+  LawBoxes boxes{box_of(law_rows), std::nullopt};
+  if (from == "tau_s" && drop) boxes.delta_l = delta_l_box(law_rows);
+  return boxes;
+}
+
+runtime::LawHeader law_header(const Arguments& a, const std::string& name, const LawBoxes& boxes, std::size_t rows,
+                              const std::string& form, nlohmann::json fit) {
+  runtime::LawHeader h;
+  h.name = name;
+  h.description = form + ", from sweep results '" + a.text("results") + "'";
+  h.box = boxes.law;
+  if (boxes.delta_l) fit["delta_l"]["valid_box"] = box_json(*boxes.delta_l);
+  h.fit_json = fit.dump();
   h.provenance_json = nlohmann::json{{"tool", "friction-law fit"},
                                      {"results", a.text("results")},
-                                     {"rows", rows.size()},
+                                     {"rows", rows},
                                      {"source", a.has("source") ? a.text("source") : std::string("not given")}}
                           .dump();
-  const runtime::Law law(h, runtime::PowerLaw(term_of(tau), term_of(delta)));
-  law.write_file(a.text("output"));
+  return h;
+}
+
+// The whole-box fits of τ_s and δ_l as a power-law law file (docs/law-file.md), with the fit
+// statistics and where it came from.
+void write_power_law_file(const Arguments& a, const LawBoxes& boxes, std::size_t rows, const PowerLawFitResult& tau,
+                          const PowerLawFitResult& delta) {
+  const auto h =
+      law_header(a, a.text("name"), boxes, rows, "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares",
+                 {{"tau_s", law_json(tau)}, {"delta_l", law_json(delta)}});
+  runtime::Law(h, runtime::PowerLaw(term_of(tau), term_of(delta))).write_file(a.text("output"));
+}
+
+// The sweep's node means as a table law file (sweep_table.hpp); the fit record gives the rows'
+// scatter about the node means and how many nodes hold δ_l at its last valid value.
+void write_table_law_file(const Arguments& a, const LawBoxes& boxes, const std::vector<SweepRow>& rows,
+                          InvalidRows policy, Report& out) {
+  const SweepTable t = table_from_rows(rows, policy == InvalidRows::drop);
+  const nlohmann::json fit{
+      {"tau_s",
+       {{"nodes", t.grid.size()},
+        {"floored_nodes", t.tau_s_floored_nodes},
+        {"rms_scatter", t.tau_s_rms_scatter},
+        {"max_scatter", t.tau_s_max_scatter}}},
+      {"delta_l",
+       {{"nodes", t.grid.size()},
+        {"held_nodes", t.delta_l_held_nodes},
+        {"rms_scatter", t.delta_l_rms_scatter},
+        {"max_scatter", t.delta_l_max_scatter}}},
+      {"scatter", "|row/node mean - 1| over the rows each node averages (the surfaces of a point)"},
+      {"floored", "nodes where every surface slid at once (F_s = 0) hold 1e-12 of the largest node value"}};
+  const auto h =
+      law_header(a, a.text("name") + "_table", boxes, rows.size(),
+                 "tau_s and delta_l: the mean over the surfaces at each sweep point, interpolated in log space", fit);
+  runtime::Law(h, runtime::TableLaw(t.grid, t.tau_s, t.delta_l)).write_file(a.text("table-output"));
+  out.add("table_file", a.text("table-output"), "table law file written (docs/law-file.md)");
+  if (t.tau_s_floored_nodes > 0)
+    out.add_warning("table: " + std::to_string(t.tau_s_floored_nodes) +
+                    " nodes where every surface slid at once (F_s = 0) hold 1e-12 of the largest tau_s");
+  if (t.delta_l_held_nodes > 0)
+    out.add_warning("table: " + std::to_string(t.delta_l_held_nodes) +
+                    " nodes without a valid delta_l hold the value of the next lower pressure");
 }
 
 Report compute(const Arguments& a) {
@@ -174,18 +265,17 @@ Report compute(const Arguments& a) {
     add_fit(out, name_of(q), fit_power_law(rows_for(rows, q, policy), q, varies),
             name_of(q) + " = C p_n^a R_a^b E^c over the whole box");
   add_two_variable_forms(out, rows, a, policy);
-  if (a.has("output")) {
-    // The law's validity box spans the rows valid for both quantities (all rows with --include-invalid).
-    std::vector<SweepRow> box_rows;
-    for (const auto& r : rows)
-      if (policy != InvalidRows::drop || valid_row(r)) box_rows.push_back(r);
-    if (box_rows.empty()) throw UsageError("no sweep row is valid for both F_s and delta_l: no law file written");
-    write_law_file(
-        a, box_rows,
-        fit_power_law(rows_for(rows, FittedQuantity::shear_strength, policy), FittedQuantity::shear_strength, varies),
-        fit_power_law(rows_for(rows, FittedQuantity::limiting_displacement, policy),
-                      FittedQuantity::limiting_displacement, varies));
-    out.add("law_file", a.text("output"), "power-law law file written (docs/law-file.md)");
+  if (a.has("output") || a.has("table-output")) {
+    const LawBoxes boxes = law_boxes(a, rows, policy);
+    if (a.has("output")) {
+      write_power_law_file(
+          a, boxes, rows.size(),
+          fit_power_law(rows_for(rows, FittedQuantity::shear_strength, policy), FittedQuantity::shear_strength, varies),
+          fit_power_law(rows_for(rows, FittedQuantity::limiting_displacement, policy),
+                        FittedQuantity::limiting_displacement, varies));
+      out.add("law_file", a.text("output"), "power-law law file written (docs/law-file.md)");
+    }
+    if (a.has("table-output")) write_table_law_file(a, boxes, rows, policy, out);
   }
   return out;
 }
@@ -197,7 +287,12 @@ int run_fit(std::span<const std::string> args) {
                      "sweep results, plus the thesis's two-variable forms (eq. 7.1-7.4). SI units throughout.");
   a.add_text("results", "sweep results CSV (and its .rankK parts)", "sweep_results.csv");
   a.add_text("output", "write the whole-box tau_s and delta_l fits as a power-law law file (JSON)");
-  a.add_text("name", "name recorded in the law file", "fitted");
+  a.add_text("table-output", "write the sweep's node means of tau_s and delta_l as a table law file (JSON)");
+  a.add_text("box-from",
+             "rows spanning the law's validity box: both (valid for F_s and delta_l) or tau_s (valid for F_s; "
+             "delta_l's own box goes to fit.delta_l.valid_box)",
+             "both");
+  a.add_text("name", "name recorded in the law file (the table's: NAME_table)", "fitted");
   a.add_text("source", "where the sweep came from (configuration, model), recorded in the law file's provenance");
   a.add_flag("drop-invalid", "fit only the rows within the contact model's validity (F_s and delta_l each their own)");
   a.add_flag("include-invalid", "fit every row, also those outside the contact model's validity");

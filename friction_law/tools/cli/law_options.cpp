@@ -26,13 +26,15 @@ void declare_law_options(Arguments& a) {
   a.add_text("policy", "outside the validity box: clamp|extrapolate|error [default: the law file's out_of_range]");
 }
 
-runtime::Law load_law(const Arguments& a) {
+runtime::Law load_law_file(const std::string& path) {
   try {
-    return runtime::Law::from_file(a.text("law"));
+    return runtime::Law::from_file(path);
   } catch (const runtime::LawError& e) {
     throw UsageError(e.what());
   }
 }
+
+runtime::Law load_law(const Arguments& a) { return load_law_file(a.text("law")); }
 
 runtime::OutOfRangePolicy policy_of(const Arguments& a, const runtime::Law& law) {
   if (!a.has("policy")) return law.default_policy();
