@@ -137,8 +137,8 @@ TEST(CApi, LoadFromStringEqualsLoadFromFile) {
 }
 
 TEST(CApi, DescribesEveryShippedLaw) {
-  for (const char* file :
-       {"coulomb_0.3.json", "deladi2006_Fs_pn_Ra.json", "deladi2006_Fs_pn_E.json", "deladi2006_mu.json"}) {
+  for (const char* file : {"coulomb_0.3.json", "deladi2006_Fs_pn_Ra.json", "deladi2006_Fs_pn_E.json",
+                           "deladi2006_mu.json", "forming_bem.json", "forming_bem_table.json"}) {
     const std::string path = laws_dir + "/" + file;
     Handle h(path);
     const auto law = friction_law::runtime::Law::from_file(path);
