@@ -3,6 +3,8 @@
 # Coulomb, the fitted power law and tables of 4^3 to 32^3 against the direct statistical model at
 # 10^4 random points (friction-law accuracy), the evaluation time of each kind (runtime_bench),
 # and a Pareto plot. Takes about a minute on two cores; not part of CI.
+# FORMING=1 also measures the shipped forming-pressure laws against the direct BEM model at
+# FORMING_POINTS points (default 1000; about 15 minutes on two shared cores): docs/forming-law.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -45,4 +47,17 @@ plot '$data/pareto.dat' using 2:4 with points pt 7 ps 1.5 title '95th percentile
      '' using 2:4:1 with labels offset 1.2,0.8 left notitle"
 awk '!/^#/ { printf "%-10s %7.1f ns   tau_s: median %.2e  p95 %.2e  max %.2e   delta_l: median %.2e  p95 %.2e  max %.2e\n",
              $1, $2, $3, $4, $5, $6, $7, $8 }' "$data/pareto.dat"
+if [[ "${FORMING:-0}" == 1 ]]; then
+  progress "forming laws against the direct BEM model at ${FORMING_POINTS:-1000} random points"
+  "$exe" accuracy --config friction_law/sweeps/forming_bem.json --points "${FORMING_POINTS:-1000}" \
+    --law-files friction_law/laws/forming_bem.json,friction_law/laws/forming_bem_table.json --json |
+    write "$data/accuracy_forming.json"
+  python3 - "$data/accuracy_forming.json" <<'PY'
+import json, sys
+for k in json.load(open(sys.argv[1]))["kinds"]:
+    t, d = k["tau_s"], k["delta_l"] or {"median": float("nan"), "p95": float("nan")}
+    print("%-18s tau_s: median %.2e  p95 %.2e  max %.2e   delta_l: median %.2e  p95 %.2e"
+          % (k["kind"], t["median"], t["p95"], t["max"], d["median"], d["p95"]))
+PY
+fi
 python3 -c 'import json,sys; print("direct model: %.2f ms per point (CPU, all surfaces of the configuration)" % (1e3 * json.load(open(sys.argv[1]))["direct_seconds_per_point"]))' "$data/accuracy.json"
