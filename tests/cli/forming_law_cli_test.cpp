@@ -58,7 +58,7 @@ TEST(FormingLaw, ShippedPowerLawIsTheFitOfTheCommittedRows) {
   expect_same_term(shipped["delta_l"], f.power["delta_l"]);
   EXPECT_EQ(shipped["box"], f.power["box"]);
   EXPECT_EQ(shipped["fit"]["delta_l"]["valid_box"], f.power["fit"]["delta_l"]["valid_box"]);
-  // The box is the forming box the issue asks for: F_s is valid over all of it.
+  // The box is the whole forming box: F_s is valid over all of it, δ_l over less.
   EXPECT_EQ(shipped["box"]["p_n"]["min"].get<double>(), 1e4);
   EXPECT_EQ(shipped["box"]["p_n"]["max"].get<double>(), 1e8);
   EXPECT_LT(shipped["fit"]["delta_l"]["valid_box"]["p_n"]["max"].get<double>(), 1e8);
@@ -71,6 +71,9 @@ TEST(FormingLaw, ShippedTableHoldsTheNodeMeansOfTheCommittedRows) {
   expect_same_values(shipped["tau_s"], f.table["tau_s"]);
   expect_same_values(shipped["delta_l"], f.table["delta_l"]);
   EXPECT_EQ(shipped["fit"], f.table["fit"]);
+  // Full contact at 1e8 Pa on the smooth, soft corner: τ_s is the layer's viscous strength
+  // c η2/(2h) (docs/theory/full-contact.md) for the sweep's c = 5e-8 m/s, η2 = 1e6 Pa s, h = 3e-7 m.
+  EXPECT_NEAR(shipped["tau_s"][8].get<double>() / (5e-8 * 1e6 / (2.0 * 3e-7)), 1.0, 0.005);
 }
 
 // The shear strength approaches the interfacial layer's limit c η2/(2h) in full contact
