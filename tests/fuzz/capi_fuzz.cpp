@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace {
@@ -29,25 +30,63 @@ struct LawDeleter {
 };
 using LawHandle = std::unique_ptr<friction_law_law, LawDeleter>;
 
+// The steepest log-log slope of a law: its largest |exponent|, or for a table the largest
+// |d ln y / d ln x| between neighbouring nodes. batch_tolerance is stated for slopes up to 2 and
+// batch_extrapolation_tolerance for slopes up to 3; the 1-ulp differences of the two paths grow
+// with |slope · ln x| (runtime/law.hpp), so a steeper law (the forming table falls by 1e12 towards
+// its nodes where every contact slides at once) is held to the tolerance scaled by its slope.
+double steepness_of(const friction_law::runtime::Law& law) {
+  using namespace friction_law::runtime;
+  double steepest = 1.0;
+  if (const auto* power = std::get_if<PowerLaw>(&law.form())) {
+    std::vector<PowerLawTerm> terms{power->tau_s()};
+    if (power->delta_l()) terms.push_back(*power->delta_l());
+    for (const PowerLawTerm& t : terms)
+      steepest = std::max({steepest, std::abs(t.p_n), std::abs(t.R_a), std::abs(t.E)});
+  } else if (const auto* table = std::get_if<TableLaw>(&law.form())) {
+    const TableGrid& g = table->grid();
+    const std::array<const std::vector<double>*, 3> axes{&g.p_n, &g.R_a, &g.E};
+    const std::array<std::size_t, 3> stride{1, g.p_n.size(), g.p_n.size() * g.R_a.size()};
+    for (const std::vector<double>* values : {&table->tau_s(), &table->delta_l()})
+      for (std::size_t n = 0; n < values->size(); ++n)
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          const std::size_t index = (n / stride[axis]) % axes[axis]->size();
+          if (index + 1 >= axes[axis]->size()) continue;
+          const double dy = std::log((*values)[n + stride[axis]] / (*values)[n]);
+          steepest = std::max(steepest, std::abs(dy / std::log((*axes[axis])[index + 1] / (*axes[axis])[index])));
+        }
+  }
+  return steepest;
+}
+
+struct ShippedLaw {
+  LawHandle handle;
+  double steepness;
+};
+
 // In name order, so that a finding selects the same law on every machine.
-std::vector<LawHandle> load_shipped_laws() {
+std::vector<ShippedLaw> load_shipped_laws() {
   std::vector<std::filesystem::path> paths;
   for (const auto& entry : std::filesystem::directory_iterator(LAWS_DIR)) paths.push_back(entry.path());
   std::sort(paths.begin(), paths.end());
-  std::vector<LawHandle> laws;
+  std::vector<ShippedLaw> laws;
   for (const auto& path : paths) {
     friction_law_law* law = nullptr;
-    if (friction_law_load_file(path.c_str(), &law, nullptr, 0) == FRICTION_LAW_OK) laws.emplace_back(law);
+    if (friction_law_load_file(path.c_str(), &law, nullptr, 0) == FRICTION_LAW_OK)
+      laws.push_back({LawHandle(law), steepness_of(friction_law::runtime::Law::from_file(path))});
   }
   fuzz::require(!laws.empty(), "the shipped laws load");
   return laws;
 }
 
 // Loaded once per process and freed at exit (so that LeakSanitizer sees no leak).
-const std::vector<LawHandle>& laws() {
-  static const std::vector<LawHandle> all = load_shipped_laws();
+const std::vector<ShippedLaw>& laws() {
+  static const std::vector<ShippedLaw> all = load_shipped_laws();
   return all;
 }
+
+// The steepness of the law under test (set per input).
+double law_steepness = 1.0;
 
 // -1 (the law's default) to 2 are policies; -2 and 3 are unknown codes.
 int any_policy(FuzzedDataProvider& in) { return in.ConsumeIntegralInRange<int>(-2, 3); }
@@ -85,8 +124,9 @@ bool group_close(std::initializer_list<double> a, std::initializer_list<double> 
 
 // The batch's relative tolerance for a point of this law status (runtime/law.hpp).
 double batch_tolerance_for(int law_status) {
-  return law_status == FRICTION_LAW_EXTRAPOLATED ? friction_law::runtime::batch_extrapolation_tolerance
-                                                 : friction_law::runtime::batch_tolerance;
+  return law_status == FRICTION_LAW_EXTRAPOLATED
+             ? friction_law::runtime::batch_extrapolation_tolerance * std::max(1.0, law_steepness / 3.0)
+             : friction_law::runtime::batch_tolerance * std::max(1.0, law_steepness / 2.0);
 }
 
 // The batch's evaluation against the scalar one (friction_law_evaluate_array's contract): equal
@@ -110,7 +150,7 @@ double magnitude(std::initializer_list<double> values) {
 
 // The stick/slip array against the scalar calls (friction_law_stick_slip_array's contract): equal
 // branches, statuses and flags; each group of values within 1e-13 of its largest magnitude (an
-// extrapolated law value: batch_extrapolation_tolerance). The
+// extrapolated law value: batch_extrapolation_tolerance), d tau/dp also relative to mu_s. The
 // dissipation is tau . plastic slip, and the plastic slip a difference of slips (it cancels when the
 // return nearly keeps the point in stick), so its scale is the traction limit times the largest slip.
 bool update_close(const friction_law_stick_slip_result& a, const friction_law_stick_slip_result& b) {
@@ -123,9 +163,12 @@ bool update_close(const friction_law_stick_slip_result& a, const friction_law_st
                                        b.state.elastic_slip[1], b.state.accumulated_slip});
   const double dissipation_scale =
       std::max(magnitude({b.dissipation_increment, b.state.dissipation}), std::abs(b.traction_limit) * slip_scale);
+  // d tau/dp relative to mu_s as well, as in batch_close: where the law's tau_s is flat in p_n (a
+  // table saturated in full contact) both paths give d tau/dp = 0 to rounding, in different ways.
+  const double dtau_scale = std::max(magnitude({b.dtau_dp[0], b.dtau_dp[1]}), std::abs(b.mu_s));
   return group_close({a.traction[0], a.traction[1], a.traction_limit}, {b.traction[0], b.traction[1], b.traction_limit},
                      tol) &&
-         group_close({a.dtau_dp[0], a.dtau_dp[1]}, {b.dtau_dp[0], b.dtau_dp[1]}, tol) &&
+         near(a.dtau_dp[0], b.dtau_dp[0], tol, dtau_scale) && near(a.dtau_dp[1], b.dtau_dp[1], tol, dtau_scale) &&
          group_close({a.plastic_slip[0], a.plastic_slip[1], a.state.elastic_slip[0], a.state.elastic_slip[1],
                       a.state.accumulated_slip},
                      {b.plastic_slip[0], b.plastic_slip[1], b.state.elastic_slip[0], b.state.elastic_slip[1],
@@ -288,7 +331,9 @@ void fuzz_stick_slip(const friction_law_law* law, FuzzedDataProvider& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   const auto& all = laws();
-  const friction_law_law* law = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)].get();
+  const ShippedLaw& shipped = all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)];
+  const friction_law_law* law = shipped.handle.get();
+  law_steepness = shipped.steepness;
   if (in.ConsumeBool())
     fuzz_evaluate(law, in);
   else
