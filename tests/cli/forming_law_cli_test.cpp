@@ -51,34 +51,29 @@ void expect_same_values(const nlohmann::json& shipped, const nlohmann::json& fit
 
 } // namespace
 
-TEST(FormingLaw, ShippedPowerLawIsTheFitOfTheCommittedRows) {
-  const auto shipped = read_json(laws + "/forming_bem.json");
+TEST(FormingLaw, ShippedLawsAreTheFitOfTheCommittedRows) {
+  const auto power = read_json(laws + "/forming_bem.json"), table = read_json(laws + "/forming_bem_table.json");
   const auto f = refit();
-  expect_same_term(shipped["tau_s"], f.power["tau_s"]);
-  expect_same_term(shipped["delta_l"], f.power["delta_l"]);
-  EXPECT_EQ(shipped["box"], f.power["box"]);
-  EXPECT_EQ(shipped["fit"]["delta_l"]["valid_box"], f.power["fit"]["delta_l"]["valid_box"]);
+  expect_same_term(power["tau_s"], f.power["tau_s"]);
+  expect_same_term(power["delta_l"], f.power["delta_l"]);
+  EXPECT_EQ(power["box"], f.power["box"]);
+  EXPECT_EQ(power["fit"]["delta_l"]["valid_box"], f.power["fit"]["delta_l"]["valid_box"]);
+  EXPECT_EQ(table["grid"], f.table["grid"]);
+  expect_same_values(table["tau_s"], f.table["tau_s"]);
+  expect_same_values(table["delta_l"], f.table["delta_l"]);
+  EXPECT_EQ(table["fit"], f.table["fit"]);
   // The box is the whole forming box: F_s is valid over all of it, δ_l over less.
-  EXPECT_EQ(shipped["box"]["p_n"]["min"].get<double>(), 1e4);
-  EXPECT_EQ(shipped["box"]["p_n"]["max"].get<double>(), 1e8);
-  EXPECT_LT(shipped["fit"]["delta_l"]["valid_box"]["p_n"]["max"].get<double>(), 1e8);
-}
-
-TEST(FormingLaw, ShippedTableHoldsTheNodeMeansOfTheCommittedRows) {
-  const auto shipped = read_json(laws + "/forming_bem_table.json");
-  const auto f = refit();
-  EXPECT_EQ(shipped["grid"], f.table["grid"]);
-  expect_same_values(shipped["tau_s"], f.table["tau_s"]);
-  expect_same_values(shipped["delta_l"], f.table["delta_l"]);
-  EXPECT_EQ(shipped["fit"], f.table["fit"]);
+  EXPECT_EQ(power["box"]["p_n"]["min"].get<double>(), 1e4);
+  EXPECT_EQ(power["box"]["p_n"]["max"].get<double>(), 1e8);
+  EXPECT_LT(power["fit"]["delta_l"]["valid_box"]["p_n"]["max"].get<double>(), 1e8);
   // Full contact at 1e8 Pa on the smooth, soft corner: τ_s is the layer's viscous strength
   // c η2/(2h) (docs/theory/full-contact.md) for the sweep's c = 5e-8 m/s, η2 = 1e6 Pa s, h = 3e-7 m.
-  EXPECT_NEAR(shipped["tau_s"][8].get<double>() / (5e-8 * 1e6 / (2.0 * 3e-7)), 1.0, 0.005);
+  EXPECT_NEAR(table["tau_s"][8].get<double>() / (5e-8 * 1e6 / (2.0 * 3e-7)), 1.0, 0.005);
 }
 
-// The shear strength approaches the interfacial layer's limit c η2/(2h) in full contact
-// (docs/theory/full-contact.md) and μ_s falls with the pressure there; δ_l outside its own box says so.
-TEST(FormingLaw, EvalGivesTheLayerLimitAndFlagsDeltaOutsideItsBox) {
+// Both tiers through eval: μ_s falls from 1e4 to 1e8 Pa (τ_s saturates in full contact,
+// docs/theory/full-contact.md), both points lie in the law's box, and δ_l at 1e8 Pa is flagged.
+TEST(FormingLaw, EvalMuFallsInFullContactAndFlagsDeltaOutsideItsBox) {
   for (const char* file : {"forming_bem.json", "forming_bem_table.json"}) {
     const ToolResult lo = run_tool("eval --json --law " + laws + "/" + file + " --p 1e4 --Ra 0.5e-6 --E 13.5e6");
     const ToolResult hi = run_tool("eval --json --law " + laws + "/" + file + " --p 1e8 --Ra 0.5e-6 --E 13.5e6");
