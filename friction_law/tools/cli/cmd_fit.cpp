@@ -189,7 +189,7 @@ runtime::LawHeader law_header(const Arguments& a, const std::string& name, const
                               const std::string& form, nlohmann::json fit) {
   runtime::LawHeader h;
   h.name = name;
-  h.description = form + ", from sweep results '" + a.text("results") + "'";
+  h.description = form + " sweep results '" + a.text("results") + "'";
   h.box = boxes.law;
   if (boxes.delta_l) fit["delta_l"]["valid_box"] = box_json(*boxes.delta_l);
   h.fit_json = fit.dump();
@@ -206,7 +206,7 @@ runtime::LawHeader law_header(const Arguments& a, const std::string& name, const
 void write_power_law_file(const Arguments& a, const LawBoxes& boxes, std::size_t rows, const PowerLawFitResult& tau,
                           const PowerLawFitResult& delta) {
   const auto h =
-      law_header(a, a.text("name"), boxes, rows, "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares",
+      law_header(a, a.text("name"), boxes, rows, "tau_s = C p_n^a R_a^b E^c and delta_l likewise, least squares over",
                  {{"tau_s", law_json(tau)}, {"delta_l", law_json(delta)}});
   runtime::Law(h, runtime::PowerLaw(term_of(tau), term_of(delta))).write_file(a.text("output"));
 }
@@ -231,7 +231,7 @@ void write_table_law_file(const Arguments& a, const LawBoxes& boxes, const std::
       {"floored", "nodes where every surface slid at once (F_s = 0) hold 1e-12 of the largest node value"}};
   const auto h =
       law_header(a, a.text("name") + "_table", boxes, rows.size(),
-                 "tau_s and delta_l: the mean over the surfaces at each sweep point, interpolated in log space", fit);
+                 "tau_s and delta_l: the mean over the surfaces at each point, interpolated in log space, of", fit);
   runtime::Law(h, runtime::TableLaw(t.grid, t.tau_s, t.delta_l)).write_file(a.text("table-output"));
   out.add("table_file", a.text("table-output"), "table law file written (docs/law-file.md)");
   if (t.tau_s_floored_nodes > 0)
