@@ -169,8 +169,9 @@ FRICTION_LAW_API int friction_law_evaluate(const friction_law_law* law, double p
 /* n points: out[i] = evaluate(p_n[i], R_a[i or 0], E[i or 0]); n_R_a and n_E are 1 (one value for
  * all points) or n. With n_R_a = n_E = 1 (one contact pair) the points go through SIMD blocks:
  * statuses and counters equal the scalar calls', every value within 1e-14 relative of them (1e-11
- * where extrapolated; docs/performance-runtime.md); with per-point R_a or E bit for bit. Returns FRICTION_LAW_OK when every point has
- * values, else the first negative point status; FRICTION_LAW_INVALID_ARGUMENT (nothing written)
+ * where extrapolated) for log-log slopes up to 2 (3 extrapolated), a steeper law's bound scaled by
+ * its steepest slope over 2 (3) (docs/performance-runtime.md); with per-point R_a or E bit for bit.
+ * Returns FRICTION_LAW_OK when every point has values, else the first negative point status; FRICTION_LAW_INVALID_ARGUMENT (nothing written)
  * for NULL arrays, a size that is neither 1 nor n, or an unknown policy. */
 FRICTION_LAW_API int friction_law_evaluate_array(const friction_law_law* law, size_t n, const double* p_n,
                                                  const double* R_a, size_t n_R_a, const double* E, size_t n_E,

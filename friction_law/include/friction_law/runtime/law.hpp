@@ -48,10 +48,11 @@ inline constexpr double default_regularisation_fraction = 1e-3;
 inline constexpr std::size_t batch_block_size = 128;
 // Largest relative difference between a SIMD batch value and evaluate()'s (exp_log.hpp's 1 ulp
 // exp and log against libm's, propagated through |ln p_n| <= 16 and |exponent| <= 2); for
-// d tau_s/d p_n = mu_s + p_n d mu_s/d p_n relative to mu_s, the size of its two terms.
+// d tau_s/d p_n = mu_s + p_n d mu_s/d p_n relative to mu_s, the size of its two terms. A law with a
+// steeper log-log slope s (a table's between neighbouring nodes) agrees within the bound times s/2.
 inline constexpr double batch_tolerance = 1e-14;
 // The same for an extrapolated point (outside the box under the extrapolate policy): the 1-ulp
-// difference grows with |a ln x|, up to ~4e3 for any finite input and exponents |a| <= 3.
+// difference grows with |a ln x|, up to ~4e3 for any finite input and exponents |a| <= 3 (steeper: times s/3).
 inline constexpr double batch_extrapolation_tolerance = 1e-11;
 
 // The results of one block as arrays (structure of arrays), field i belonging to point i.
