@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The speed–accuracy trade of the law kinds (the tiers of docs/performance.md): the error of
 # Coulomb, the fitted power law and tables of 4^3 to 32^3 against the direct statistical model at
-# 10^4 random points (friction-law accuracy), the evaluation time of each kind (runtime_bench),
+# 10^4 random points (static-friction accuracy), the evaluation time of each kind (runtime_bench),
 # and a Pareto plot. Takes about a minute on two cores; not part of CI.
 # FORMING=1 also measures the shipped forming-pressure laws against the direct BEM model at
 # FORMING_POINTS points (default 1000; about 15 minutes on two shared cores): docs/forming-law.md.

@@ -3,7 +3,7 @@
 # and the §6.2 validation case, Fig. 6.17–6.19):
 # the statistical model (summits of the map), the deterministic model (equivalent asperities,
 # no bulk deformation) and, when the build has the BEM solver, the deterministic model with bulk
-# deformation — all through `friction-law contact --surface`. Data (SI, whitespace columns with
+# deformation — all through `static-friction contact --surface`. Data (SI, whitespace columns with
 # a '#' header) go to build/contact_study/, figures to docs/figures/fig5_*.png.
 #
 # Surfaces: 128² periodic exponential-ACF maps, 3 µm spacing (384 µm square, about A_n of

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders a Gwyddion Simple Field (.gsf) written by `friction-law contact --write-pressure FILE` or
+# Renders a Gwyddion Simple Field (.gsf) written by `static-friction contact --write-pressure FILE` or
 # `--write-spots FILE` (or any height map) as a PNG colour map with gnuplot.
 # Usage: scripts/gsf_png.sh IN.gsf OUT.png [TITLE]
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Single-asperity parametric study (thesis chapter 4, §4.2.3–4.6.4) with `friction-law asperity`.
+# Single-asperity parametric study (thesis chapter 4, §4.2.3–4.6.4) with `static-friction asperity`.
 # Data (SI units, whitespace columns with a '#' header) go to build/study/, figures to
 # docs/figures/, a summary table to stdout and one progress line per figure to stderr.
 # Needs a built tree (scripts/build.sh), gnuplot and python3 (standard library only, to read the

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Rough surfaces and the statistical multi-summit model (thesis §3.5.2, §5.1) with
-# `friction-law surface` and `friction-law contact --model statistical`: Fig. 3.17-3.18, 5.1,
+# `static-friction surface` and `static-friction contact --model statistical`: Fig. 3.17-3.18, 5.1,
 # 5.3-5.6. Data (SI units) go to build/statistical/, figures to docs/figures/, one progress line
 # per figure to stderr. See docs/theory/statistical-model.md.
 set -euo pipefail

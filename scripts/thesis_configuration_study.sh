@@ -7,6 +7,6 @@
 # Usage: scripts/thesis_configuration_study.sh [surfaces|alternatives|tolerances]... (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exe=build/bin/friction-law
+exe=build/bin/static-friction
 [[ -x "$exe" ]] || { echo "$(basename "$0"): $exe not found; run scripts/build.sh first" >&2; exit 1; }
 python3 scripts/lib/thesis_configuration.py "$exe" build/thesis_configuration "${THREADS:-2}" "$@"

@@ -7,7 +7,7 @@
 # and δ_l are no longer valid.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exe=build/bin/friction-law
+exe=build/bin/static-friction
 [[ -x "$exe" ]] || { echo "validity_limits: $exe not found; run scripts/build.sh first" >&2; exit 1; }
 data=build/validity
 mkdir -p "$data"

@@ -11,7 +11,7 @@
 #                                           in results/verification/coarse/<scene>/; the
 #                                           documented figures are left alone
 #
-# Needs build/bin/fe-demo and build/bin/friction-law (scripts/build.sh), python3 and gnuplot.
+# Needs build/bin/fe-demo and build/bin/static-friction (scripts/build.sh), python3 and gnuplot.
 # Exit code 1 when any scene misses its tolerance.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -2,7 +2,7 @@
 # $figures (PNG folder) before sourcing. Data files and figures are written under temporary names
 # and renamed, so an interrupted run leaves nothing half-written.
 
-exe=build/bin/friction-law
+exe=build/bin/static-friction
 [[ -x "$exe" ]] || { echo "$(basename "$0"): $exe not found; run scripts/build.sh first" >&2; exit 1; }
 command -v gnuplot >/dev/null || { echo "$(basename "$0"): gnuplot not found (scripts/setup.sh installs it)" >&2; exit 1; }
 command -v python3 >/dev/null || { echo "$(basename "$0"): python3 not found (scripts/setup.sh installs it)" >&2; exit 1; }

@@ -1,10 +1,10 @@
 """The open inputs of Table 7.1: how the fitted laws of eq. 7.1-7.4 move with each input the thesis
 does not fix (issue 16, item 1). Run through scripts/open_inputs_study.sh.
 
-For one input at a time, every variant of it is swept with `friction-law sweep` on a small grid
+For one input at a time, every variant of it is swept with `static-friction sweep` on a small grid
 (p_n 1e3-1e6 Pa x4, R_a 0.3-1.2 um x3, E 6.75-27 MPa x3, 2 surfaces per point, the 256 x 256
 maps at 1 um, beta/dx = 4, of the Table 7.1 sweep before its open inputs were fixed) by each contact model it
-acts on, and fitted with `friction-law fit`. The sweeps resume from their results files. Written per
+acts on, and fitted with `static-friction fit`. The sweeps resume from their results files. Written per
 input to the data folder: <input>.md (the table), <model>.dat (the numbers for the figure), and to
 the figure folder open_inputs_<input>.png. All data in SI units; the tables and figures convert for
 reading only.

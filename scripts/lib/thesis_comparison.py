@@ -2,7 +2,7 @@
 units, R_a in um and E in MPa), exponents, and the law's value at the reference point and at the
 four corners of its box, with the ratio fit/thesis. Prints a Markdown table.
 
-usage: thesis_comparison.py FIT.json   (the JSON of `friction-law fit --E-ref 13.5e6 --Ra-ref 0.6e-6`)
+usage: thesis_comparison.py FIT.json   (the JSON of `static-friction fit --E-ref 13.5e6 --Ra-ref 0.6e-6`)
 """
 import json
 import sys
