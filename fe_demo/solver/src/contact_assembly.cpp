@@ -3,8 +3,9 @@
 // quadratic faces (segment_contact.hpp). Forces act on the bodies, so they enter the residual
 // R = f_int - f_contact with a minus sign, and the tangent with -df/du.
 #include "fe_demo/contact/master_search.hpp"
+#include "fe_demo/contact/rigid_contact.hpp"
 #include "fe_demo/contact/segment_contact.hpp"
-#include "fe_demo/solver/problem.hpp"
+#include "fe_demo/solver/contact_pairs.hpp"
 
 #include <deal.II/lac/full_matrix.h>
 
@@ -41,17 +42,28 @@ Tool current_tool(const ToolParameters& tool, const Eigen::Vector2d& displacemen
 
 } // namespace
 
-std::vector<Eigen::Vector2d> ContactProblem::current_nodes(const ContactFace& f,
-                                                           const dealii::Vector<double>& u) const {
+std::vector<Eigen::Vector2d> ContactPairs::current_nodes(const ContactFace& f, const dealii::Vector<double>& u) const {
   std::vector<Eigen::Vector2d> x(3);
   for (unsigned a = 0; a < 3; ++a)
     x[a] = f.reference_nodes[a] + Eigen::Vector2d(u(f.dofs[2 * a]), u(f.dofs[2 * a + 1]));
   return x;
 }
 
-// While the strip is released both penalties fall to zero with the release (penalty_scale()).
-void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const LoadState& load, bool with_matrix) {
-  const double scale = penalty_scale(load);
+void ContactPairs::note_start(const dealii::Vector<double>& u) {
+  const auto& quadrature = discretisation_.face_quadrature();
+  for (auto& p : rigid_points_) {
+    const auto x0 = current_nodes(rigid_faces_[p.face], u);
+    const auto N = face_shape(quadrature.point(p.q)[0]);
+    p.x_start = Eigen::Vector2d::Zero();
+    for (unsigned a = 0; a < 3; ++a) p.x_start += N[a] * x0[a];
+  }
+}
+
+// While the strip is released both penalties fall to zero with the release (LoadState::penalty_scale).
+void ContactPairs::assemble(const dealii::Vector<double>& u, const LoadState& load, GlobalSystem& system,
+                            bool with_matrix) {
+  contact_on_body_.setZero();
+  const double scale = load.penalty_scale;
   if (scale <= 0.0) { // the end of the release: the strip is free
     for (auto* points : {&rigid_points_, &slave_points_})
       for (auto& p : *points) {
@@ -66,29 +78,25 @@ void ContactProblem::assemble_contact(const dealii::Vector<double>& u, const Loa
   const auto normal = [&](const auto& pair) {
     return contact::NormalPenalty{scale * pair.penalty, load.releasing ? 0.0 : pair.smoothing};
   };
-  if (!rigid_points_.empty()) assemble_rigid_contact(u, load, normal(scene_.rigid_contact), with_matrix);
-  if (!slave_points_.empty())
-    assemble_deformable_contact(u, normal(scene_.deformable_contact), !load.releasing, with_matrix);
+  if (!rigid_points_.empty()) assemble_rigid(u, load, normal(rigid_), system, with_matrix);
+  if (!slave_points_.empty()) assemble_deformable(u, normal(deformable_), !load.releasing, system, with_matrix);
 }
 
-void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, const LoadState& load,
-                                            const contact::NormalPenalty& normal, bool with_matrix) {
-  const Tool tool = current_tool(scene_.tool, load.tool_displacement);
-  const Eigen::Vector2d rigid_increment = load.tool_displacement - committed_load_.tool_displacement;
+void ContactPairs::assemble_rigid(const dealii::Vector<double>& u, const LoadState& load,
+                                  const contact::NormalPenalty& normal, GlobalSystem& system, bool with_matrix) {
+  const Tool tool = current_tool(tool_, load.tool_displacement);
+  const Eigen::Vector2d rigid_increment = load.tool_displacement - committed_tool_displacement_;
   const contact::FrictionSettings frictionless{};
+  const auto& quadrature = discretisation_.face_quadrature();
   dealii::FullMatrix<double> k(6, 6);
   dealii::Vector<double> r(6);
   for (auto& p : rigid_points_) {
     const ContactFace& face = rigid_faces_[p.face];
     const auto x = current_nodes(face, u);
-    const auto x0 = current_nodes(face, committed_solution_);
-    const auto N = face_shape(face_quadrature_.point(p.q)[0]);
-    contact::RigidContactInput in{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), rigid_increment, p.weight, normal,
+    const auto N = face_shape(quadrature.point(p.q)[0]);
+    contact::RigidContactInput in{Eigen::Vector2d::Zero(), p.x_start, rigid_increment, p.weight, normal,
                                   activity_of(p)};
-    for (unsigned a = 0; a < 3; ++a) {
-      in.x += N[a] * x[a];
-      in.x_start += N[a] * x0[a];
-    }
+    for (unsigned a = 0; a < 3; ++a) in.x += N[a] * x[a];
     const auto& friction = p.frictional && !load.releasing ? rigid_friction_.settings : frictionless;
     const auto res =
         std::visit([&](const auto& s) { return contact::rigid_contact_point(s, in, friction, p.committed); }, tool);
@@ -103,16 +111,16 @@ void ContactProblem::assemble_rigid_contact(const dealii::Vector<double>& u, con
     for (unsigned a = 0; a < 3; ++a)
       for (unsigned c = 0; c < 2; ++c) {
         r(2 * a + c) = -N[a] * res.force(c);
-        contact_force_(face.dofs[2 * a + c]) += N[a] * res.force(c);
+        system.contact_force()(face.dofs[2 * a + c]) += N[a] * res.force(c);
         for (unsigned b = 0; b < 3; ++b)
           for (unsigned d = 0; d < 2; ++d) k(2 * a + c, 2 * b + d) = -N[a] * N[b] * res.dforce_dx(c, d);
       }
-    add_local(k, r, face.dofs, with_matrix);
+    system.add_local(k, r, face.dofs, with_matrix);
   }
 }
 
-void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u, const contact::NormalPenalty& normal,
-                                                 bool frictional, bool with_matrix) {
+void ContactPairs::assemble_deformable(const dealii::Vector<double>& u, const contact::NormalPenalty& normal,
+                                       bool frictional, GlobalSystem& system, bool with_matrix) {
   const contact::FrictionSettings frictionless{};
   const auto& friction = frictional ? deformable_friction_.settings : frictionless;
   std::vector<contact::NodeTriple> segments;
@@ -127,7 +135,7 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
   for (auto& p : slave_points_) {
     const ContactFace& face = slave_faces_[p.face];
     const auto xs = current_nodes(face, u);
-    const double xi = face_quadrature_.point(p.q)[0];
+    const double xi = discretisation_.face_quadrature().point(p.q)[0];
     const auto N = face_shape(xi);
     p.position = N[0] * xs[0] + N[1] * xs[1] + N[2] * xs[2];
     p.reference_position =
@@ -164,13 +172,13 @@ void ContactProblem::assemble_deformable_contact(const dealii::Vector<double>& u
     }
     for (unsigned i = 0; i < 12; ++i) {
       r(i) = -res.force[i];
-      contact_force_(dofs[i]) += res.force[i];
+      system.contact_force()(dofs[i]) += res.force[i];
       for (unsigned j = 0; j < 12; ++j) k(i, j) = -res.dforce_du(i, j);
     }
-    // A pairing outside the sparsity pattern: its tangent waits for the rebuilt pattern (assemble()).
+    // A pairing outside the sparsity pattern: its tangent waits for the rebuilt pattern (Equilibrium::assemble).
     const bool in_pattern = is_coupled(p.face, static_cast<unsigned>(hit.index));
     if (with_matrix && !in_pattern) missing_couplings_.emplace_back(p.face, static_cast<unsigned>(hit.index));
-    add_local(k, r, dofs, with_matrix && in_pattern);
+    system.add_local(k, r, dofs, with_matrix && in_pattern);
   }
 }
 

@@ -9,7 +9,7 @@
 // holds the set of closed points fixed: a held-closed point keeps p = -penalty g even at g > 0 (a
 // tensile p, friction open), a held-open point carries nothing even at g < 0. Newton converges on
 // that smooth problem; the solver then re-evaluates with the gaps deciding and accepts the state
-// only if that residual is also within tolerance (newton.cpp).
+// only if that residual is also within tolerance (NewtonSolver, fe_demo/solver).
 namespace fe_demo::contact {
 
 enum class Activity { by_gap, held_closed, held_open };

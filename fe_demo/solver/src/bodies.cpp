@@ -4,7 +4,7 @@
 //          locking volumetric term lambda/2 (ln J)^2 evaluated on the element mean dilatation
 //          Jbar = (1/V0) int J dV0 (a Q2-P0 mean-dilatation element: inf-sup stable, no locking
 //          as nu -> 0.5). The -G ln J term is of order G and is kept pointwise.
-#include "fe_demo/solver/problem.hpp"
+#include "fe_demo/solver/bodies.hpp"
 
 #include "fe_demo/materials/tensor.hpp"
 #include "fe_demo/solver/mesh.hpp"
@@ -82,16 +82,35 @@ PadPoint pad_point(double G, const Matrix2d& F) {
   return p;
 }
 
+materials::J2Parameters strip_parameters(const StripParameters& s) {
+  // An elastic strip (plasticity off) keeps the same code with a yield stress nothing reaches.
+  const double yield = s.plasticity ? s.yield_stress : 1e20;
+  return {s.youngs_modulus, s.poisson_ratio, {yield, s.plasticity ? s.hardening_saturation : 0.0, s.hardening_rate}};
+}
+
 } // namespace
 
-void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_matrix) {
-  dealii::FEValues<2> fev(fe_, cell_quadrature_, dealii::update_gradients | dealii::update_JxW_values);
-  const unsigned n = fe_.n_dofs_per_cell();
+Bodies::Bodies(const Discretisation& discretisation, const StripParameters& strip, const PadParameters& pad)
+    : discretisation_(discretisation), strip_(strip_parameters(strip)),
+      pad_(materials::NeoHookeanParameters::from_poisson(pad.shear_modulus, pad.poisson_ratio)),
+      mean_dilatation_(pad.mean_dilatation) {
+  materials::validate(strip_);
+  const unsigned nq = discretisation.cell_quadrature().size();
+  j2_committed_.assign(discretisation.triangulation().n_active_cells(), {});
+  for (const auto& cell : discretisation.dof_handler().active_cell_iterators())
+    if (cell->material_id() == strip_material) j2_committed_[cell->active_cell_index()].resize(nq);
+  j2_trial_ = j2_committed_;
+}
+
+void Bodies::assemble(const dealii::Vector<double>& u, GlobalSystem& system, bool with_matrix) {
+  const auto& fe = discretisation_.fe();
+  dealii::FEValues<2> fev(fe, discretisation_.cell_quadrature(), dealii::update_gradients | dealii::update_JxW_values);
+  const unsigned n = fe.n_dofs_per_cell();
   dealii::FullMatrix<double> k(n, n);
   dealii::Vector<double> r(n);
   std::vector<dealii::types::global_dof_index> dofs(n);
   std::vector<double> u_local(n);
-  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+  for (const auto& cell : discretisation_.dof_handler().active_cell_iterators()) {
     fev.reinit(cell);
     k = 0;
     r = 0;
@@ -107,17 +126,18 @@ void ContactProblem::assemble_bulk(const dealii::Vector<double>& u, bool with_ma
       where << e.what() << " in the cell at (" << cell->center() << ") of material " << cell->material_id();
       throw friction_law::NumericalError(where.str());
     }
-    for (unsigned i = 0; i < n; ++i) internal_force_(dofs[i]) += r(i);
-    add_local(k, r, dofs, with_matrix);
+    for (unsigned i = 0; i < n; ++i) system.internal_force()(dofs[i]) += r(i);
+    system.add_local(k, r, dofs, with_matrix);
   }
 }
 
-void ContactProblem::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigned cell_index,
-                                         const std::vector<double>& u_local, dealii::FullMatrix<double>& k,
-                                         dealii::Vector<double>& r, bool with_matrix) {
-  const unsigned n = fe_.n_dofs_per_cell();
+void Bodies::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigned cell_index,
+                                 const std::vector<double>& u_local, dealii::FullMatrix<double>& k,
+                                 dealii::Vector<double>& r, bool with_matrix) {
+  const auto& fe = discretisation_.fe();
+  const unsigned n = fe.n_dofs_per_cell();
   std::vector<unsigned> comp(n);
-  for (unsigned i = 0; i < n; ++i) comp[i] = fe_.system_to_component_index(i).first;
+  for (unsigned i = 0; i < n; ++i) comp[i] = fe.system_to_component_index(i).first;
   for (unsigned q = 0; q < fev.n_quadrature_points; ++q) {
     const Matrix2d F = deformation_gradient(fev, comp, u_local, q);
     const auto resp = materials::update(strip_, j2_committed_[cell_index][q], materials::embed_plane_strain(F));
@@ -134,12 +154,12 @@ void ContactProblem::assemble_strip_cell(const dealii::FEValues<2>& fev, unsigne
   }
 }
 
-void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std::vector<double>& u_local,
-                                       dealii::FullMatrix<double>& k, dealii::Vector<double>& r,
-                                       bool with_matrix) const {
-  const unsigned n = fe_.n_dofs_per_cell(), nq = fev.n_quadrature_points;
+void Bodies::assemble_pad_cell(const dealii::FEValues<2>& fev, const std::vector<double>& u_local,
+                               dealii::FullMatrix<double>& k, dealii::Vector<double>& r, bool with_matrix) const {
+  const auto& fe = discretisation_.fe();
+  const unsigned n = fe.n_dofs_per_cell(), nq = fev.n_quadrature_points;
   std::vector<unsigned> comp(n);
-  for (unsigned i = 0; i < n; ++i) comp[i] = fe_.system_to_component_index(i).first;
+  for (unsigned i = 0; i < n; ++i) comp[i] = fe.system_to_component_index(i).first;
   std::vector<PadPoint> pts;
   double volume = 0.0, J_integral = 0.0;
   for (unsigned q = 0; q < nq; ++q) {
@@ -157,7 +177,7 @@ void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std
   for (unsigned q = 0; q < nq; ++q) {
     const PadPoint& p = pts[q];
     const double w = fev.JxW(q);
-    const double pressure = scene_.pad.mean_dilatation ? dU(Jbar) : dU(p.J);
+    const double pressure = mean_dilatation_ ? dU(Jbar) : dU(p.J);
     const Matrix2d P = p.P_dev + pressure * p.JFinvT;
     const Eigen::Matrix4d A = p.A_dev + pressure * p.A_J;
     std::vector<double> g_q(n);
@@ -171,10 +191,10 @@ void ContactProblem::assemble_pad_cell(const dealii::FEValues<2>& fev, const std
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j) {
         k(i, j) += contract(fev.shape_grad(i, q), comp[i], A, fev.shape_grad(j, q), comp[j]) * w;
-        if (!scene_.pad.mean_dilatation) k(i, j) += d2U(p.J) * g_q[i] * g_q[j] / w;
+        if (!mean_dilatation_) k(i, j) += d2U(p.J) * g_q[i] * g_q[j] / w;
       }
   }
-  if (with_matrix && scene_.pad.mean_dilatation)
+  if (with_matrix && mean_dilatation_)
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j) k(i, j) += d2U(Jbar) * Gi[i] * Gi[j] / volume;
 }

@@ -1,0 +1,31 @@
+#pragma once
+// The load state of a step, as the load programme (load_programme.hpp) sets it, and what one
+// converged step reports (a row of history.csv).
+#include <Eigen/Core>
+
+namespace fe_demo::solver {
+
+// Tool position and drive-boundary displacement (absolute, from the start of the run) and,
+// while releasing, the release progress and the factor it sets on the contact penalties.
+struct LoadState {
+  Eigen::Vector2d tool_displacement = Eigen::Vector2d::Zero();
+  Eigen::Vector2d boundary_displacement = Eigen::Vector2d::Zero();
+  bool releasing = false;
+  double release_fraction = 1.0; // release progress s, 1 -> 0
+  double penalty_scale = 1.0;    // factor on both contact penalties: 1 while loading, -> 0 in the release
+};
+
+struct StepSummary {
+  unsigned step = 0;
+  unsigned stage = 0;
+  double time = 0.0; // stage index + fraction of the stage
+  LoadState load;
+  Eigen::Vector2d tool_force = Eigen::Vector2d::Zero();  // force of the body on the tool [N/m]
+  Eigen::Vector2d drive_force = Eigen::Vector2d::Zero(); // reaction of the drive boundaries [N/m]
+  unsigned iterations = 0;
+  double max_penetration_ratio = 0.0; // max over points of penetration / element size
+  double p_max = 0.0;
+  unsigned active_points = 0, sliding_points = 0;
+};
+
+} // namespace fe_demo::solver
