@@ -3,7 +3,7 @@
 the strip-pad pair, each with and without the limiting displacement.
 
   compare.py SCENE.prm [--output results/<scene>] [--fe-demo build/bin/fe-demo]
-             [--friction-law build/bin/friction-law] [--jobs 2] [--set KEY=VALUE]...
+             [--friction-law build/bin/static-friction] [--jobs 2] [--set KEY=VALUE]...
 
 Models: frictionless; Coulomb mu = 0.3; the thesis's published law (deladi2006_Fs_pn_Ra: eqs. 7.1
 and 7.2 at the scene's R_a and E); a law fitted for this scene (a sweep of the statistical model
@@ -173,7 +173,7 @@ def main():
     ap.add_argument("scene")
     ap.add_argument("--output")
     ap.add_argument("--fe-demo", default=os.path.join(ROOT, "build", "bin", "fe-demo"))
-    ap.add_argument("--friction-law", default=os.path.join(ROOT, "build", "bin", "friction-law"))
+    ap.add_argument("--friction-law", default=os.path.join(ROOT, "build", "bin", "static-friction"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--set", action="append", default=[], help="scene override passed to every run")
     ap.add_argument("--roughness", type=float, default=0.3e-6, help="R_a of the pad's metal counterface [m]")

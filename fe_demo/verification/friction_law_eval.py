@@ -1,5 +1,5 @@
 """The law of a run evaluated at a point, through the project's own command-line tool
-(`friction-law eval --json`), so that the closed form of a verification uses the same law
+(`static-friction eval --json`), so that the closed form of a verification uses the same law
 code as the solver and no second implementation of the law formulas can drift from it.
 """
 import json
@@ -7,7 +7,7 @@ import os
 import subprocess
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_EXE = os.path.normpath(os.path.join(_HERE, "..", "..", "build", "bin", "friction-law"))
+DEFAULT_EXE = os.path.normpath(os.path.join(_HERE, "..", "..", "build", "bin", "static-friction"))
 
 
 def executable(given=None):

@@ -7,7 +7,7 @@ F_T/F_N = mu, within the tolerance (1 %).
 F_T and F_N are the reactions of the driven top (drive_force_x, drive_force_y): what a test rig
 would measure, reached through the bulk, not the sum of the contact tractions. The sum over the
 contact points (tool_force_*) is reported beside it as an equilibrium check. mu is the law's
-mu_s at the mean contact pressure (friction-law eval), constant for Coulomb.
+mu_s at the mean contact pressure (static-friction eval), constant for Coulomb.
 
     sliding_block.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
 """
@@ -24,7 +24,7 @@ from run_data import Run  # noqa: E402
 
 def main():
     ap = report.argument_parser(__doc__, "sliding_block", 0.01)
-    ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
+    ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/static-friction)")
     args = ap.parse_args()
     run = Run(args.run_dir)
     law = run.summary["rigid_law"]

@@ -8,7 +8,7 @@ displacement of the bottom contact points (x - X, less its value at the end of t
 a line of slope K = k L (L the contact length) up to the plateau F_s, and the onset
 u* = F_s/K is delta_l at the mean pressure. Measured: K fitted through the origin to the steps
 in which no point slides yet; F_s the mean F_T over the steps in which every point slides.
-Expected: delta_l(F_N/L) from friction-law eval with the run's law, R_a and E. Exit code 1
+Expected: delta_l(F_N/L) from static-friction eval with the run's law, R_a and E. Exit code 1
 when |u*/delta_l - 1| exceeds the tolerance (5 %).
 
     stick.py RUN_DIR [--report JSON] [--figure PNG] [--tolerance FRACTION] [--friction-law EXE]
@@ -30,7 +30,7 @@ def mean_slide(points):
 
 def main():
     ap = report.argument_parser(__doc__, "stick", 0.05)
-    ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/friction-law)")
+    ap.add_argument("--friction-law", help="the friction-law executable (default build/bin/static-friction)")
     args = ap.parse_args()
     run = Run(args.run_dir)
     law = run.summary["rigid_law"]

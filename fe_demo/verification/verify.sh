@@ -15,7 +15,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 [[ $# -ge 2 ]] || { echo "usage: verify.sh SCENE OUTPUT_DIR [--coarse]" >&2; exit 2; }
 scene=$1 out=$2 coarse=${3:-}
 fe_demo=${FE_DEMO:-$root/build/bin/fe-demo}
-export FRICTION_LAW_EXE=${FRICTION_LAW_EXE:-$root/build/bin/friction-law}
+export FRICTION_LAW_EXE=${FRICTION_LAW_EXE:-$root/build/bin/static-friction}
 [[ -x "$fe_demo" ]] || { echo "verify.sh: $fe_demo not found (build the target fe-demo)" >&2; exit 2; }
 
 overrides=()
