@@ -113,10 +113,16 @@ bool near(double x, double y, double tolerance, double scale) {
   return std::abs(x - y) <= tolerance * scale + 4 * std::numeric_limits<double>::denorm_min();
 }
 
+// The largest magnitude of a group.
+double magnitude(std::initializer_list<double> values) {
+  double m = 0.0;
+  for (double v : values) m = std::max(m, std::abs(v));
+  return m;
+}
+
 // Every value of `a` near `b`'s, relative to the largest magnitude of the group.
 bool group_close(std::initializer_list<double> a, std::initializer_list<double> b, double tolerance) {
-  double scale = 0.0;
-  for (double y : b) scale = std::max(scale, std::abs(y));
+  const double scale = magnitude(b);
   for (auto x = a.begin(), y = b.begin(); x != a.end(); ++x, ++y)
     if (!near(*x, *y, tolerance, scale)) return false;
   return true;
@@ -139,13 +145,6 @@ bool batch_close(const friction_law_evaluation& a, const friction_law_evaluation
   return group_close({a.mu_s}, {b.mu_s}, tol) && group_close({a.tau_s}, {b.tau_s}, tol) &&
          group_close({a.delta_l}, {b.delta_l}, tol) && group_close({a.dmu_dp}, {b.dmu_dp}, tol) &&
          near(a.dtau_dp, b.dtau_dp, tol, dtau_scale) && group_close({a.ddelta_dp}, {b.ddelta_dp}, tol);
-}
-
-// The largest magnitude of a group.
-double magnitude(std::initializer_list<double> values) {
-  double m = 0.0;
-  for (double v : values) m = std::max(m, std::abs(v));
-  return m;
 }
 
 // The stick/slip array against the scalar calls (friction_law_stick_slip_array's contract): equal

@@ -60,7 +60,7 @@ struct DeterministicContact {
   double nominal_area;  // map area nx dx ny dy [m²]
   double area_fraction; // real_area / nominal_area
   double peak_pressure; // largest p0 [Pa]
-  int iterations;       // load evaluations used to find d (0 at a given separation)
+  int iterations;       // load evaluations the search for d made (0 when the separation is given)
   // Under load only: the largest load met on the way down (scan points below the requested load),
   // and whether the load fell below 95 % of it before the flat carried the requested load or one
   // spot covers more than a fifth of the map in overlap. Merging makes the equivalent-asperity

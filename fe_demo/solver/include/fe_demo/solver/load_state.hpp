@@ -11,7 +11,7 @@ struct LoadState {
   Eigen::Vector2d tool_displacement = Eigen::Vector2d::Zero();
   Eigen::Vector2d boundary_displacement = Eigen::Vector2d::Zero();
   bool releasing = false;
-  double release_fraction = 1.0; // release progress s, 1 -> 0
+  double release_fraction = 1.0; // share s of the contact penalty still applied: 1 before the release, 0 after
   double penalty_scale = 1.0;    // factor on both contact penalties: 1 while loading, -> 0 in the release
 };
 
