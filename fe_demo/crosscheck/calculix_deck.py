@@ -177,8 +177,74 @@ def interaction(out, name, args, mu):
     if mu > 0:
         # The demo's stick spring is tau_s / delta_min, tau_s = mu p: a constant slope in CalculiX,
         # matched at the reference pressure.
-        slope = mu * args.stick_pressure / args.delta_min * MPA / MM
-        out.write("*FRICTION\n%.6g, %.6g\n" % (mu, slope))
+        out.write("*FRICTION\n%.6g, %.6g\n" % (mu, stick_slope(args, mu)))
+
+
+def penalty_factor(s, decades):
+    """The demo's release factor (LoadProgramme::penalty_scale): (10^(D s) - 1) / (10^D - 1) at
+    release progress s from 1 (loaded) to 0."""
+    return (10 ** (decades * s) - 1) / (10 ** decades - 1)
+
+
+def loaded_time(args):
+    """Total time at the end of loading: one unit per *STEP (ccx's total time)."""
+    return 2.0 if args.stick_pressure_after else 1.0
+
+
+def release_end_time(args):
+    """Total time at the end of the release, one unit per *STEP."""
+    return loaded_time(args) + (args.release_steps if args.release == "soften" else 1)
+
+
+def write_loading(out, args):
+    """The punch driven down by --stroke, in increments of at most one nominal step (stroke /
+    --steps), the first 1/8 of it. With --stick-pressure-after the stick slopes are matched at
+    that pressure from --first-stroke on: ccx does not converge its first increment (bodies
+    touching at zero gap) with the stiffer slope, but may once contact has formed."""
+    nominal = args.stroke / args.steps
+    stages = [args.stroke] if not args.stick_pressure_after else [args.first_stroke, args.stroke]
+    start = 0.0
+    for k, end in enumerate(stages):
+        dt = min(1.0, nominal / (end - start))
+        out.write("** Loading: the punch from %.6g to %.6g mm down.\n" % (start * MM, end * MM))
+        out.write("*STEP, NLGEOM, INC=%d\n*STATIC\n%.6g, 1., %.6g, %.6g\n" %
+                  (100 * args.steps, dt / 8 if k == 0 else dt, dt * 1e-4, dt))
+        if k == 1:
+            for name, mu in (("STRIP_PAD", args.pad_friction), ("STRIP_PUNCH", args.punch_friction)):
+                if mu > 0:
+                    out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n%.6g, %.6g\n" %
+                              (name, mu, stick_slope(args, mu, args.stick_pressure_after)))
+        out.write("*BOUNDARY\nPUNCHN, 1, 1, 0.\nPUNCHN, 2, 2, %.9g\n" % (-end * MM))
+        out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
+        start = end
+
+
+def write_softened_release(out, args):
+    """The demo's release: pad and punch held where loading left them, the strip held by its pin,
+    friction off, and the penalties of both strip pairs falling geometrically over
+    --release-steps, one *STEP each (ccx changes a surface behavior only at a step's start). The
+    last step keeps 1e-12 of the penalty, since ccx needs a positive slope: at the strip's
+    largest overlap (millimetres) that is below 1e-8 MPa."""
+    penalty = args.penalty * MPA / MM
+    for k in range(1, args.release_steps + 1):
+        factor = max(penalty_factor(1.0 - k / args.release_steps, args.release_decades), 1e-12)
+        out.write("** Release %d of %d: penalty factor %.6g\n" % (k, args.release_steps, factor))
+        out.write("*STEP, NLGEOM, INC=1000\n*STATIC\n1., 1., 1e-5, 1.\n")
+        if k == 1:
+            for name in ("STRIP_PAD", "STRIP_PUNCH"):
+                out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n1e-4, %.6g\n" % (name, stick_slope(args, 1e-4)))
+            out.write("*BOUNDARY, FIXED\nPADN, 1, 2\nPIN, 2, 2\n")
+        for name in ("STRIP_PAD", "STRIP_PUNCH"):
+            out.write("*CHANGE SURFACE BEHAVIOR, INTERACTION=%s\n*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR\n"
+                      "%.6g, %.6g, %.6g\n" % (name, factor * penalty, args.tension * MPA, args.c0 * MM))
+        if k < args.release_steps:
+            out.write("*END STEP\n")
+
+
+def stick_slope(args, mu, pressure=None):
+    """CalculiX's stick slope [MPa/mm]: the demo's tau_s / delta_min with tau_s = mu p is
+    pressure-proportional, CalculiX's is a constant, matched at `pressure` (--stick-pressure)."""
+    return mu * (pressure or args.stick_pressure) / args.delta_min * MPA / MM
 
 
 def write_deck(args, out_dir):
@@ -216,6 +282,7 @@ def write_deck(args, out_dir):
         write_set(out, "NSET", "FLOOR", floor)
         write_set(out, "NSET", "PUNCHN", punch_nodes)
         write_set(out, "NSET", "PIN", [pin])
+        write_set(out, "NSET", "PADN", pad_nodes)
         write_surface(out, "STRIP_TOP", faces_on(model, "STRIP", lambda x, y: abs(y - t) < eps))
         write_surface(out, "STRIP_BOT", faces_on(model, "STRIP", lambda x, y: abs(y) < eps))
         write_surface(out, "PAD_TOP", faces_on(model, "PAD", lambda x, y: abs(y) < eps))
@@ -251,21 +318,20 @@ def write_deck(args, out_dir):
             out.write("*CONTACT PAIR, INTERACTION=%s, TYPE=%s%s\n%s, %s\n" % (name, kind, sliding, slave, master))
 
         out.write("*BOUNDARY\nSYMMETRY, 1, 1\nWALL, 1, 1\nFLOOR, 2, 2\n")
-        steps = args.steps
-        dt = 1.0 / steps
-        out.write("** Loading: the punch %.6g mm down; increments of at most one nominal step.\n" % (args.stroke * MM))
-        out.write("*STEP, NLGEOM, INC=%d\n*STATIC\n%.6g, 1., %.6g, %.6g\n" % (100 * steps, dt / 8, dt * 1e-4, dt))
-        out.write("*BOUNDARY\nPUNCHN, 1, 1, 0.\nPUNCHN, 2, 2, %.9g\n" % (-args.stroke * MM))
-        out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
+        write_loading(out, args)
         out.write("** Release (%s): the strip held by the symmetry condition and its mid-line node on\n"
                   "** the axis in y.\n" % args.release)
+        if args.release == "soften":
+            write_softened_release(out, args)
+            out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
+            os.replace(path + ".tmp", path)
+            return finish(args, out_dir, path, xy, midline)
         out.write("*STEP, NLGEOM, INC=1000\n*STATIC\n%.6g, 1., 1e-6, %.6g\n" % (args.release_increment, args.release_increment))
         if args.release == "separate-frictionless":
             # The demo's release has friction off: ccx cannot remove a face-to-face pair, so its
             # coefficient goes to 1e-4 (*CHANGE FRICTION) while the tools leave the strip.
             for name, mu in (("STRIP_PAD", args.pad_friction), ("STRIP_PUNCH", args.punch_friction)):
-                slope = mu * args.stick_pressure / args.delta_min * MPA / MM
-                out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n1e-4, %.6g\n" % (name, slope))
+                out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n1e-4, %.6g\n" % (name, stick_slope(args, mu)))
         if args.release in ("separate-tools", "separate-frictionless"):
             # The punch goes back up past its start and the container floor down by more than the
             # pad's depth: the tools leave the pinned strip gradually.
@@ -281,13 +347,19 @@ def write_deck(args, out_dir):
         out.write("*BOUNDARY, FIXED\nPIN, 2, 2\n")
         out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
     os.replace(path + ".tmp", path)
+    return finish(args, out_dir, path, xy, midline)
 
+
+def finish(args, out_dir, path, xy, midline):
+    """midline.csv and deck.json beside the deck."""
     with open(os.path.join(out_dir, "midline.csv.tmp"), "w") as out:
         out.write("node,X,Y\n")
         for n in midline:
             out.write("%d,%.12g,%.12g\n" % (n, xy[n][0] / MM, xy[n][1] / MM))
     os.replace(os.path.join(out_dir, "midline.csv.tmp"), os.path.join(out_dir, "midline.csv"))
     settings = {k: v for k, v in vars(args).items() if k != "output"}
+    settings["loaded_time"] = loaded_time(args)
+    settings["release_end_time"] = release_end_time(args)
     with open(os.path.join(out_dir, "deck.json.tmp"), "w") as out:
         json.dump(settings, out, indent=1, sort_keys=True)
     os.replace(os.path.join(out_dir, "deck.json.tmp"), os.path.join(out_dir, "deck.json"))
@@ -318,13 +390,21 @@ def parse(argv):
     p.add_argument("--stick-pressure", type=float, default=2e6,
                    help="pressure at which the stick slope mu p / delta_min is matched [Pa] [2e6; at 20e6, the "
                         "scene's mean pressure, the first increment does not converge]")
+    p.add_argument("--stick-pressure-after", type=float, default=None,
+                   help="match the stick slopes at this pressure [Pa] from --first-stroke on (a second loading step) "
+                        "[none: --stick-pressure throughout]")
+    p.add_argument("--first-stroke", type=float, default=1e-3,
+                   help="with --stick-pressure-after: punch travel of the first loading step [m] [1e-3]")
     p.add_argument("--steps", type=int, default=SCENE["steps"], help="nominal loading increments [112]")
     p.add_argument("--stroke", type=float, default=SCENE["stroke"], help="punch travel [m] [0.028]")
-    p.add_argument("--release", choices=("contact-pairs", "remove-tools", "separate-tools", "separate-frictionless"),
-                   default="separate-frictionless",
-                   help="release: remove the contact pairs; also the pad and punch elements; move the punch up "
-                        "to 5 mm above its start and the container floor 60 mm down, friction on or (the demo's "
-                        "release) off [separate-frictionless]")
+    p.add_argument("--release", choices=("soften", "contact-pairs", "remove-tools", "separate-tools", "separate-frictionless"),
+                   default="soften",
+                   help="release: soften (the demo's: pad and punch held, friction off, both strip penalties falling "
+                        "geometrically over --release-steps steps); remove the contact pairs; also the pad and punch "
+                        "elements; move the punch up to 5 mm above its start and the container floor 60 mm down, "
+                        "friction on or off [soften]")
+    p.add_argument("--release-steps", type=int, default=16, help="soften: steps over which the penalties fall [16, as the demo]")
+    p.add_argument("--release-decades", type=float, default=8.0, help="soften: decades the penalties fall [8, as the demo]")
     p.add_argument("--release-increment", type=float, default=0.02, help="first and largest increment of the release [0.02]")
     p.add_argument("--punch-depth", type=float, default=1.0, help="radial depth of the punch layer [mm] [1]")
     p.add_argument("--flank-height", type=float, default=40.0, help="height of the flank above the nose [mm] [40]")
@@ -337,6 +417,11 @@ def parse(argv):
     for name in ("pad_friction", "punch_friction"):
         if not 0 <= getattr(args, name) < 10:
             fail("--%s = %r: valid range [0, 10)" % (name.replace("_", "-"), getattr(args, name)))
+    if args.stick_pressure_after is not None and not (args.stick_pressure_after > 0 and 0 < args.first_stroke < args.stroke):
+        fail("--stick-pressure-after = %r, --first-stroke = %r: need a pressure > 0 and 0 < first stroke < --stroke"
+             % (args.stick_pressure_after, args.first_stroke))
+    if args.release_steps < 1 or not args.release_decades > 0:
+        fail("--release-steps = %r, --release-decades = %r: need >= 1 and > 0" % (args.release_steps, args.release_decades))
     if args.steps < 1 or args.punch_arc_elements < 2 or args.punch_flank_elements < 1:
         fail("--steps >= 1, --punch-arc-elements >= 2, --punch-flank-elements >= 1 required")
     if not os.path.isfile(args.mesh):

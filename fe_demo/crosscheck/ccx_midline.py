@@ -3,12 +3,13 @@
 
 Reads DIR/midline.csv (node ids and reference coordinates, written by calculix_deck.py) and the
 *NODE PRINT blocks of DIR/deck.dat (displacements of the mid-line nodes, mm), and writes
-DIR/profile_loaded.csv (the last block of the loading step, total time 1) and
-DIR/profile_springback.csv (the end of the release, total time 2): "x,y", metres, the nodes in
+DIR/profile_loaded.csv (the last block of the loading, total time loaded_time of deck.json) and
+DIR/profile_springback.csv (the end of the release, total time release_end_time of deck.json): "x,y", metres, the nodes in
 the order of their reference x, as the demo writes its own (fe_demo/solver/src/output.cpp).
 
     python3 fe_demo/crosscheck/ccx_midline.py DIR
 """
+import json
 import os
 import re
 import sys
@@ -58,8 +59,11 @@ def extract(run_dir):
     """Writes the profiles of the states the run reached; returns {state: total time or None}."""
     midline = read_midline(os.path.join(run_dir, "midline.csv"))
     blocks = read_blocks(os.path.join(run_dir, "deck.dat"))
+    settings = os.path.join(run_dir, "deck.json")
+    # A deck written before the multi-step release ends its release at total time 2.
+    times = json.load(open(settings)) if os.path.exists(settings) else {}
     reached = {}
-    for name, time in (("loaded", 1.0), ("springback", 2.0)):
+    for name, time in (("loaded", times.get("loaded_time", 1.0)), ("springback", times.get("release_end_time", 2.0))):
         block = last_block_until(blocks, time)
         if block is None or abs(block[0] - time) > 1e-6 or any(n not in block[1] for n, _, _ in midline):
             reached[name] = None  # the run did not get there

@@ -38,6 +38,14 @@ CASES = {
     "coulomb_0.3_strip_CPE8R": ["--strip-element", "CPE8R"],
     "coulomb_0.3_node_to_surface": ["--contact", "node"],
     "coulomb_0.3_stick_x10": ["--stick-pressure", "20e6"],
+    # The stick slope matched to the demo's at the scene's mean pressure once contact has formed.
+    "coulomb_0.3_stroke_25_stick_20MPa": ["--stroke", "25e-3", "--stick-pressure-after", "20e6"],
+    # Matched at 6.32 MPa: 10^0.5 times stiffer than the default, 10^0.5 softer than the demo's at 20 MPa.
+    "coulomb_0.3_stroke_25_stick_6MPa": ["--stroke", "25e-3", "--stick-pressure", "6.32e6"],
+    "coulomb_0.1_stroke_25_stick_20MPa": ["--pad-friction", "0.1", "--stroke", "25e-3", "--stick-pressure-after", "20e6"],
+    "coulomb_0.3_stroke_25_separate_frictionless": ["--stroke", "25e-3", "--release", "separate-frictionless"],
+    "coulomb_0.3_pad_CPE8": ["--pad-element", "CPE8"],
+    "coulomb_0.3_stroke_25_pad_CPE8": ["--stroke", "25e-3", "--pad-element", "CPE8"],
 }
 # The demo's runs (--set overrides, paths relative to the repository root): the two baselines and
 # the demo's side of the controlled comparisons: a stick spring as soft as CalculiX's at 20 MPa
@@ -57,6 +65,11 @@ DEMO_CASES = {
     "coulomb_0.3_stroke_25_delta_min_x10": [LAW + "coulomb_0.3.json", "Loading/Stage 1/tool displacement=0, -25e-3",
                                             "Loading/Stage 1/steps=100"] + SOFT_STICK,
 }
+# The demo's dependence on its stick spring: delta_min on both pairs from 0.079 to 7.9 um at the
+# 25 mm stroke (2.5 and 25 um are the cases above).
+for delta_min in ("7.9e-8", "2.5e-7", "7.9e-7", "7.9e-6"):
+    DEMO_CASES["coulomb_0.3_stroke_25_delta_min_" + delta_min] = DEMO_CASES["coulomb_0.3_stroke_25"] + [
+        "Deformable contact/Friction/delta_min=" + delta_min, "Rigid contact/Friction/delta_min=" + delta_min]
 
 
 def measure(run_dir, tool):
@@ -78,7 +91,9 @@ def run_ccx_case(name, extra, args):
     settings = os.path.join(run_dir, "deck.json")
     # Options added to the deck later take their defaults in a run that predates them.
     defaults = {k: v for k, v in vars(calculix_deck.parse(["--output", run_dir])).items() if k != "output"}
-    kept = ccx_finished(run_dir) and os.path.exists(settings) and dict(defaults, **json.load(open(settings))) == wanted
+    # deck.json also holds values derived from the options (the step end times): compare the options.
+    saved = dict(defaults, **json.load(open(settings))) if os.path.exists(settings) else {}
+    kept = ccx_finished(run_dir) and {k: saved.get(k) for k in wanted} == wanted
     if not kept:
         os.makedirs(run_dir, exist_ok=True)
         for f in ("profile_loaded.csv", "profile_springback.csv", "ccx.log"):
