@@ -107,6 +107,12 @@ add_test(NAME FeCompare.Unit
   COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/compare_test.py -v)
 set_tests_properties(FeCompare.Unit PROPERTIES LABELS fe TIMEOUT 60)
 
+# The CalculiX cross-check's deck generator and mid-line reader without ccx: the demo's release
+# step for step, the step end times, bad options (tests/fe_demo/crosscheck_test.py, about a second).
+add_test(NAME FeCrosscheck.Deck
+  COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fe_demo/crosscheck_test.py -v)
+set_tests_properties(FeCrosscheck.Deck PROPERTIES LABELS fe TIMEOUT 60)
+
 # The installed tree as a downstream user gets it: find_package, pkg-config, an Abaqus-style
 # Fortran user library and the Python bindings, all against a temporary prefix (ctest -L install).
 add_subdirectory(install)

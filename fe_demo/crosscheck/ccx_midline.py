@@ -61,7 +61,10 @@ def extract(run_dir):
     blocks = read_blocks(os.path.join(run_dir, "deck.dat"))
     settings = os.path.join(run_dir, "deck.json")
     # A deck written before the multi-step release ends its release at total time 2.
-    times = json.load(open(settings)) if os.path.exists(settings) else {}
+    times = {}
+    if os.path.exists(settings):
+        with open(settings) as f:
+            times = json.load(f)
     reached = {}
     for name, time in (("loaded", times.get("loaded_time", 1.0)), ("springback", times.get("release_end_time", 2.0))):
         block = last_block_until(blocks, time)
