@@ -215,7 +215,8 @@ def write_loading(out, args):
                     out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n%.6g, %.6g\n" %
                               (name, mu, stick_slope(args, mu, args.stick_pressure_after)))
         out.write("*BOUNDARY\nPUNCHN, 1, 1, 0.\nPUNCHN, 2, 2, %.9g\n" % (-end * MM))
-        out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
+        # The punch force (N per mm of depth), to hold against the demo's tool_force_y.
+        out.write("*NODE PRINT, NSET=MIDLINE\nU\n*NODE PRINT, NSET=PUNCHN, TOTALS=ONLY\nRF\n*END STEP\n")
         start = end
 
 

@@ -31,7 +31,8 @@ import ccx_midline  # noqa: E402
 CASES = {
     "coulomb_0.3": [],
     "coulomb_0.3_stroke_25": ["--stroke", "25e-3"],
-    "coulomb_0.1_stroke_25": ["--pad-friction", "0.1", "--stroke", "25e-3"],
+    # At 0.5 mm increments ccx stops at 68 % of the stroke (too many cut-backs); at 0.25 mm it runs.
+    "coulomb_0.1_stroke_25": ["--pad-friction", "0.1", "--stroke", "25e-3", "--steps", "112"],
     "coulomb_0.3_stroke_25_remove_tools": ["--stroke", "25e-3", "--release", "remove-tools"],
     "coulomb_0.3_stroke_25_separate_tools": ["--stroke", "25e-3", "--release", "separate-tools", "--release-increment", "0.02"],
     "coulomb_0.1": ["--pad-friction", "0.1"],
@@ -45,6 +46,8 @@ CASES = {
     "coulomb_0.1_stroke_25_stick_20MPa": ["--pad-friction", "0.1", "--stroke", "25e-3", "--stick-pressure-after", "20e6"],
     "coulomb_0.3_stroke_25_separate_frictionless": ["--stroke", "25e-3", "--release", "separate-frictionless"],
     "coulomb_0.3_pad_CPE8": ["--pad-element", "CPE8"],
+    "coulomb_0.3_steps_112": ["--steps", "112"],
+    "coulomb_0.3_pad_CPE8_steps_112": ["--pad-element", "CPE8", "--steps", "112"],
     "coulomb_0.3_stroke_25_pad_CPE8": ["--stroke", "25e-3", "--pad-element", "CPE8"],
 }
 # The demo's runs (--set overrides, paths relative to the repository root): the two baselines and
@@ -65,6 +68,26 @@ DEMO_CASES = {
     "coulomb_0.3_stroke_25_delta_min_x10": [LAW + "coulomb_0.3.json", "Loading/Stage 1/tool displacement=0, -25e-3",
                                             "Loading/Stage 1/steps=100"] + SOFT_STICK,
 }
+DEMO_CASES["coulomb_0.1_stroke_25_delta_min_x10"] = DEMO_CASES["coulomb_0.1_stroke_25"] + SOFT_STICK
+# The deck's constant stick slope (0.3 x 2 MPa / 2.5 um) matched at the contact's highest and lowest
+# pressure, 28 and 10 MPa, instead of 20 MPa: delta_min = 35 and 12.5 um.
+for delta_min in ("3.5e-5", "1.25e-5"):
+    DEMO_CASES["coulomb_0.3_delta_min_" + delta_min] = DEMO_CASES["coulomb_0.3"] + [
+        "Deformable contact/Friction/delta_min=" + delta_min, "Rigid contact/Friction/delta_min=" + delta_min]
+# The deck's friction regularisation in the demo: Coulomb with a stick spring of CalculiX's constant
+# stiffness (fe_demo/crosscheck/laws: delta_l proportional to p_n) on both pairs, delta_min 0.25 um
+# so that the floor acts only below 0.2 MPa.
+CONSTANT_STICK = "fe_demo/crosscheck/laws/coulomb_%s_constant_stick.json"
+STROKE_25 = ["Loading/Stage 1/tool displacement=0, -25e-3", "Loading/Stage 1/steps=100"]
+for pad_mu, stroke in (("0.3", []), ("0.3", STROKE_25), ("0.1", STROKE_25)):
+    name = "coulomb_%s%s_constant_stick" % (pad_mu, "_stroke_25" if stroke else "")
+    DEMO_CASES[name] = ["Deformable contact/Friction/law=" + CONSTANT_STICK % pad_mu,
+                        "Rigid contact/Friction/law=" + CONSTANT_STICK % "0.1",
+                        "Deformable contact/Friction/delta_min=2.5e-7", "Rigid contact/Friction/delta_min=2.5e-7"] + stroke
+# The pad's volumetric term at the Gauss points (as CalculiX's fully integrated CPE8) instead of on
+# the element mean of J.
+DEMO_CASES["coulomb_0.3_constant_stick_pad_full_integration"] = DEMO_CASES["coulomb_0.3_constant_stick"] + [
+    "Pad/mean dilatation=false"]
 # The demo's dependence on its stick spring: delta_min on both pairs from 0.079 to 7.9 um at the
 # 25 mm stroke (2.5 and 25 um are the cases above).
 for delta_min in ("7.9e-8", "2.5e-7", "7.9e-7", "7.9e-6"):
