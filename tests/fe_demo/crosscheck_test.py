@@ -88,6 +88,23 @@ class StifferStickAfterFirstStroke(unittest.TestCase):
             self.assertEqual((settings["loaded_time"], settings["release_end_time"]), (2.0, 18.0))
 
 
+class ConstantStickLaws(unittest.TestCase):
+    def test_the_demos_stick_stiffness_is_the_decks_constant_slope(self):
+        args = calculix_deck.parse(["--output", "unused"])
+        for mu in (0.3, 0.1):
+            path = os.path.join(CROSSCHECK, "laws", "coulomb_%g_constant_stick.json" % mu)
+            with open(path) as f:
+                law = json.load(f)
+            tau, delta = law["tau_s"], law["delta_l"]
+            self.assertEqual(tau["exponents"], {"p_n": 1.0, "R_a": 0.0, "E": 0.0})
+            self.assertEqual(delta["exponents"], {"p_n": 1.0, "R_a": 0.0, "E": 0.0})
+            self.assertEqual(tau["coefficient"], mu)
+            # tau_s / delta_l [Pa/m] against the deck's *FRICTION slope [MPa/mm]
+            self.assertAlmostEqual(tau["coefficient"] / delta["coefficient"] * 1e-9,
+                                   calculix_deck.stick_slope(args, mu), delta=1e-9 * calculix_deck.stick_slope(args, mu))
+            self.assertEqual(law["out_of_range"], "extrapolate")
+
+
 class BadOptions(unittest.TestCase):
     def run_generator(self, *options):
         with tempfile.TemporaryDirectory() as tmp:
