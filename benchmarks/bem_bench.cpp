@@ -52,13 +52,13 @@ const Case& bench_case(std::size_t n) {
   return *c;
 }
 
-// Bytes a periodic solve holds while it iterates: five nx·ny double arrays (p, u, g, t, r), one
-// byte of contact flags, the FFT work area (nx·ny doubles plus ny·(nx/2+1) complex) and the kernel
+// Bytes a periodic solve holds while it iterates: four nx·ny double arrays (p, u, g, t; K t stays
+// in the FFT buffer), the FFT work area (nx·ny doubles plus ny·(nx/2+1) complex) and the kernel
 // (ny·(nx/2+1) doubles). Not counted: the caller's height map and the returned pressure and gap
 // (8 bytes per cell each).
 double solve_bytes(std::size_t n) {
   const double cells = static_cast<double>(n * n), half = static_cast<double>(n * (n / 2 + 1));
-  return cells * (5 * 8 + 1 + 8) + half * (16 + 8);
+  return cells * (4 * 8 + 8) + half * (16 + 8);
 }
 
 double thread_cpu_seconds() {

@@ -46,6 +46,34 @@ public:
       for (std::size_t i = 0; i < nx_; ++i) out(j * nx_ + i, real[j * mx + i]);
   }
 
+  // The same by blocks of consecutive cells, for passes written to vectorise: in(first, count, buffer)
+  // writes the input of cells first … first + count − 1 to buffer[0 … count), and out(first, count,
+  // buffer) reads K·in from there (for E* = 1). One block of nx·ny cells on a periodic grid, one per
+  // row on the padded grid. K·in stays in the buffer until the next apply: see buffer_blocks.
+  template <class In, class Out> [[gnu::always_inline]] void apply_blocks(In&& in, Out&& out) {
+    double* real = fft_.real().data();
+    const std::size_t mx = fft_.nx();
+    if (mx == nx_)
+      in(std::size_t{0}, size(), real);
+    else
+      for (std::size_t j = 0; j < ny_; ++j) in(j * nx_, nx_, real + j * mx);
+    convolve_buffer();
+    if (mx == nx_)
+      out(std::size_t{0}, size(), static_cast<const double*>(real));
+    else
+      for (std::size_t j = 0; j < ny_; ++j) out(j * nx_, nx_, static_cast<const double*>(real + j * mx));
+  }
+  // f(first, count, buffer) over the blocks of apply_blocks on the buffer as the last apply left it
+  // (K·in there, for E* = 1): read, or overwritten.
+  template <class F> [[gnu::always_inline]] void buffer_blocks(F&& f) {
+    double* real = fft_.real().data();
+    const std::size_t mx = fft_.nx();
+    if (mx == nx_)
+      f(std::size_t{0}, size(), real);
+    else
+      for (std::size_t j = 0; j < ny_; ++j) f(j * nx_, nx_, real + j * mx);
+  }
+
 private:
   void build_periodic_kernel(double dx, double dy);
   void build_love_kernel(double dx, double dy);

@@ -18,6 +18,7 @@ public:
       : dx_(dx), dy_(dy), compliance_(nx, ny, dx, dy, periodic) {}
   double dx_, dy_;
   Compliance compliance_;
+  PkWorkspace work_;
 };
 
 } // namespace detail
@@ -98,7 +99,8 @@ BemSolution assemble(const HeightMap& s, detail::PkResult&& r, double tolerance)
 
 // The flat clear of the surface (approach <= 0): no pressure, the undeformed gap.
 BemSolution no_contact(const HeightMap& s, double flat) {
-  detail::PkResult r{std::vector<double>(s.size(), 0.0), std::vector<double>(s.size(), 0.0), flat, 0, 0.0, true};
+  const std::vector<double> displacement(s.size(), 0.0);
+  detail::PkResult r{std::vector<double>(s.size(), 0.0), displacement, flat, 0, 0.0, true};
   return assemble(s, std::move(r), 1.0);
 }
 
@@ -143,7 +145,8 @@ BemSolution BemSolver::solve_under_load(const HeightMap& s, double modulus, doub
   std::vector<double> p = start && has_load(*start) ? *start : std::vector<double>(s.size(), 1.0);
   detail::PkProblem pr{s.heights(),          1.0 / modulus,   true, load / (s.dx() * s.dy()), 0.0,
                        o.relative_tolerance, o.max_iterations};
-  return assemble(s, detail::solve_polonsky_keer(impl_->compliance_, pr, std::move(p)), o.relative_tolerance);
+  return assemble(s, detail::solve_polonsky_keer(impl_->compliance_, pr, std::move(p), impl_->work_),
+                  o.relative_tolerance);
 }
 
 BemSolution BemSolver::solve_at_approach(const HeightMap& s, double modulus, double approach, const BemOptions& o,
@@ -163,7 +166,8 @@ BemSolution BemSolver::solve_at_approach(const HeightMap& s, double modulus, dou
     for (std::size_t i = 0; i < s.size(); ++i) p[i] = stiffness * std::max(0.0, s.heights()[i] - flat);
   }
   detail::PkProblem pr{s.heights(), 1.0 / modulus, false, 0.0, flat, o.relative_tolerance, o.max_iterations};
-  return assemble(s, detail::solve_polonsky_keer(impl_->compliance_, pr, std::move(p)), o.relative_tolerance);
+  return assemble(s, detail::solve_polonsky_keer(impl_->compliance_, pr, std::move(p), impl_->work_),
+                  o.relative_tolerance);
 }
 
 BemSolution BemSolver::solve_at_mean_gap(const HeightMap& s, double modulus, double mean_gap, const BemOptions& o,

@@ -5,23 +5,90 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 namespace friction_law::model::detail {
 namespace {
 
 // State of one solve. Step numbers refer to Polonsky & Keer (1999), §3. The passes over the
 // arrays are fused (a 1024² solve is limited by memory traffic as much as by its FFTs), so each
-// function below is one sweep over the cells.
+// function below is one sweep over the cells. The contact set I_c of an iteration is p > 0 at its
+// start, read from p (no flags are stored): p does not change between the gap pass and the move,
+// and the move reads a cell's status before it writes the cell.
 struct PkState {
-  std::vector<double> p, u, g, t, r; // pressure, displacement, gap, direction, K t / E*
-  std::vector<unsigned char> active; // p > 0 at the start of the iteration (the set I_c)
-  double g_norm_old = 0.0;           // Σ_{I_c} g² of the previous iteration
-  bool restart = true;               // δ = 0: steepest descent instead of a conjugate step
-  bool u_exact = true;               // u computed by a convolution (not updated incrementally)
-  double contact_sum = 0.0;          // Σ_{p>0} (h − u), for the load multiplier
+  std::vector<double> p;         // pressure
+  std::vector<double>&u, &g, &t; // displacement, gap, direction (PkWorkspace); K t stays in the FFT buffer
+  double g_norm_old = 0.0;       // Σ_{I_c} g² of the previous iteration
+  bool restart = true;           // δ = 0: steepest descent instead of a conjugate step
+  bool u_exact = true;           // u computed by a convolution (not updated incrementally)
+  double contact_sum = 0.0;      // Σ_{p>0} (h − u), for the load multiplier
   std::size_t contact_count = 0;
+};
+
+// The passes run over pairs of cells as GCC/Clang vector extensions (SSE2 on any x86-64): the
+// compiler does not vectorise them itself, since their sums may not be reordered and the contact
+// set selects terms. Summed in order with a branch per cell, they took nearly as long as the FFTs
+// (docs/performance-bem.md). A block's odd last cell runs as a scalar. Each body is written once
+// for T = Pair and T = double.
+using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+
+template <class T> [[gnu::always_inline]] inline T load(const double* x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return *x;
+  } else {
+    T v;
+    std::memcpy(&v, x, sizeof v);
+    return v;
+  }
+}
+template <class T> [[gnu::always_inline]] inline void store(double* x, const T& v) { std::memcpy(x, &v, sizeof v); }
+template <class T> T splat(double a) {
+  if constexpr (std::is_same_v<T, double>)
+    return a;
+  else
+    return T{a, a};
+}
+
+// A sum over the cells of a pass: the even and the odd cells of the pairs in two lanes, the odd
+// last cells of the blocks apart. A fixed order of additions, so the same result in every build
+// and run. Terms of cells outside I_c are selected to +0.0, which leaves a sum unchanged (no sum
+// here is −0.0).
+struct Sum {
+  Pair pair{};
+  double last = 0.0;
+  template <class T> void add(const T& v) {
+    if constexpr (std::is_same_v<T, double>)
+      last += v;
+    else
+      pair += v;
+  }
+  double total() const { return (pair[0] + pair[1]) + last; }
+};
+
+// body(i, T{}) for the pair of cells i, i + 1 (T = Pair) or the single cell i (T = double), over
+// cells first … first + count − 1. Inlined (with the body), so that the sums stay in registers.
+template <class Body> [[gnu::always_inline]] inline void for_cells(std::size_t first, std::size_t count, Body&& body) {
+  std::size_t i = first;
+  const std::size_t end = first + count;
+  for (; i + 2 <= end; i += 2) body(i, Pair{});
+  if (i < end) body(i, 0.0);
+}
+
+// Σ_{p>0} (h − u) and the count of those cells, for flat_height.
+struct ContactSums {
+  Sum gap, count;
+  template <class T> void add(const T& p, const T& h, const T& u) {
+    const auto in = p > splat<T>(0.0);
+    gap.add(in ? h - u : splat<T>(0.0));
+    count.add(in ? splat<T>(1.0) : splat<T>(0.0));
+  }
+  void store(PkState& s) const {
+    s.contact_sum = gap.total();
+    s.contact_count = static_cast<std::size_t>(count.total());
+  }
 };
 
 // Step 2: under load control the flat height is the multiplier making the mean gap over I_c zero.
@@ -31,12 +98,29 @@ double flat_height(const PkProblem& pr, const PkState& s) {
 
 // p ← scale·p, then u = K p / E* by convolution, accumulating the sums of flat_height on the way.
 void exact_displacement(Compliance& k, const PkProblem& pr, PkState& s, double scale = 1.0) {
-  s.contact_sum = 0.0, s.contact_count = 0;
-  k.apply([&](std::size_t i) { return s.p[i] *= scale; },
-          [&](std::size_t i, double v) {
-            s.u[i] = pr.inverse_modulus * v;
-            if (s.p[i] > 0.0) s.contact_sum += pr.heights[i] - s.u[i], ++s.contact_count;
-          });
+  double* const p = s.p.data();
+  double* const u = s.u.data();
+  const double* const h = pr.heights.data();
+  const double inv = pr.inverse_modulus;
+  ContactSums sums;
+  k.apply_blocks(
+      [&](std::size_t first, std::size_t count, double* buf) {
+        for_cells(first, count, [&](std::size_t i, auto tag) {
+          using T = decltype(tag);
+          const T v = load<T>(p + i) * scale;
+          store(p + i, v);
+          store(buf + (i - first), v);
+        });
+      },
+      [&](std::size_t first, std::size_t count, const double* buf) {
+        for_cells(first, count, [&](std::size_t i, auto tag) {
+          using T = decltype(tag);
+          const T v = load<T>(buf + (i - first)) * inv;
+          store(u + i, v);
+          sums.add(load<T>(p + i), load<T>(h + i), v);
+        });
+      });
+  sums.store(s);
   s.u_exact = true;
 }
 
@@ -45,20 +129,37 @@ struct GapSums {
   double g_norm = 0.0, g_dot_t = 0.0;
 };
 
-// Gap, contact set, the sums and the KKT violation (returned, in metres) in one sweep.
+// Gap and the sums in one sweep; returns the KKT violation (in metres), NaN if a gap on I_c is NaN
+// (then Σ g² is NaN).
 double gap_and_residual(const PkProblem& pr, PkState& s, double z, GapSums& sums) {
-  double worst = 0.0;
-  sums = {};
-  for (std::size_t i = 0; i < s.p.size(); ++i) {
-    const double g = z - pr.heights[i] + s.u[i];
-    s.g[i] = g;
-    s.active[i] = s.p[i] > 0.0;
-    const double v = s.active[i] ? std::abs(g) : std::max(0.0, -g);
-    if (s.active[i]) sums.g_norm += g * g, sums.g_dot_t += g * s.t[i];
-    worst = v > worst ? v : worst;
-    if (std::isnan(v)) return std::numeric_limits<double>::quiet_NaN();
-  }
-  return worst;
+  const double* const p = s.p.data();
+  const double* const u = s.u.data();
+  const double* const t = s.t.data();
+  double* const gap = s.g.data();
+  const double* const h = pr.heights.data();
+  Sum g_norm, g_dot_t;
+  Pair worst_pair{};
+  double worst_last = 0.0;
+  for_cells(0, s.p.size(), [&](std::size_t i, auto tag) {
+    using T = decltype(tag);
+    const T zero = splat<T>(0.0);
+    const T g = splat<T>(z) - load<T>(h + i) + load<T>(u + i);
+    store(gap + i, g);
+    const auto in = load<T>(p + i) > zero;
+    // |g| = max(−g, g) on I_c (the gap must close), the penetration max(−g, 0) elsewhere. Written
+    // as a > b ? a : b, which is one max instruction.
+    const T neg = -g, own = in ? g : zero;
+    const T v = neg > own ? neg : own;
+    g_norm.add(in ? g * g : zero);
+    g_dot_t.add(in ? g * load<T>(t + i) : zero);
+    if constexpr (std::is_same_v<T, double>)
+      worst_last = v > worst_last ? v : worst_last;
+    else
+      worst_pair = v > worst_pair ? v : worst_pair;
+  });
+  sums = {g_norm.total(), g_dot_t.total()};
+  if (std::isnan(sums.g_norm)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max(std::max(worst_pair[0], worst_pair[1]), worst_last);
 }
 
 // δ of PK's step 4, with a restart (δ = 0) when the previous direction has lost its conjugacy.
@@ -74,62 +175,107 @@ double conjugate_factor(const PkState& s, const GapSums& g) {
   return std::abs(delta * g.g_dot_t) > 0.1 * g.g_norm ? 0.0 : delta;
 }
 
-// Steps 3–6: conjugate direction t on I_c (0 elsewhere), r = K t/E*, and the step length. Under
-// load control r is taken zero-mean on I_c so the step keeps the load: Σ (r − r̄) t = Σ r t − r̄ Σ t.
-// Returns 0 when there is no usable descent on I_c (see the caller).
+// Steps 3–6: conjugate direction t on I_c (0 elsewhere), r = K t/E* (left in the FFT buffer, for
+// rescale_and_update_displacement), and the step length. Under load control r is taken zero-mean
+// on I_c so the step keeps the load: Σ (r − r̄) t = Σ r t − r̄ Σ t. Returns 0 when there is no
+// usable descent on I_c (see the caller).
 double direction_and_step(Compliance& k, const PkProblem& pr, PkState& s, const GapSums& g) {
   const double beta = conjugate_factor(s, g);
   s.g_norm_old = g.g_norm;
   s.restart = false;
-  double sum_r = 0.0, sum_t = 0.0, sum_gt = 0.0, sum_rt = 0.0;
-  std::size_t count = 0;
-  k.apply([&](std::size_t i) { return s.t[i] = s.active[i] ? s.g[i] + beta * s.t[i] : 0.0; },
-          [&](std::size_t i, double v) {
-            const double r = s.r[i] = pr.inverse_modulus * v;
-            if (s.active[i]) sum_r += r, sum_t += s.t[i], sum_gt += s.g[i] * s.t[i], sum_rt += r * s.t[i], ++count;
-          });
-  const double r_mean = pr.load_controlled && count > 0 ? sum_r / static_cast<double>(count) : 0.0;
-  const double den = sum_rt - r_mean * sum_t;
-  if (!std::isfinite(sum_gt) || !std::isfinite(den)) throw NumericalError("BEM: step length became NaN or infinite");
+  const double* const p = s.p.data();
+  const double* const gap = s.g.data();
+  double* const t = s.t.data();
+  const double inv = pr.inverse_modulus;
+  Sum sum_r, sum_t, sum_gt, sum_rt, count;
+  k.apply_blocks(
+      [&](std::size_t first, std::size_t n, double* buf) {
+        for_cells(first, n, [&](std::size_t i, auto tag) {
+          using T = decltype(tag);
+          const T zero = splat<T>(0.0);
+          const T ti = load<T>(p + i) > zero ? load<T>(gap + i) + beta * load<T>(t + i) : zero;
+          store(t + i, ti);
+          store(buf + (i - first), ti);
+        });
+      },
+      [&](std::size_t first, std::size_t n, const double* buf) {
+        for_cells(first, n, [&](std::size_t i, auto tag) {
+          using T = decltype(tag);
+          const T zero = splat<T>(0.0);
+          const T ri = load<T>(buf + (i - first)) * inv, ti = load<T>(t + i);
+          const auto in = load<T>(p + i) > zero;
+          sum_r.add(in ? ri : zero);
+          sum_t.add(in ? ti : zero);
+          sum_gt.add(in ? load<T>(gap + i) * ti : zero);
+          sum_rt.add(in ? ri * ti : zero);
+          count.add(in ? splat<T>(1.0) : zero);
+        });
+      });
+  const double cells = count.total();
+  const double r_mean = pr.load_controlled && cells > 0.0 ? sum_r.total() / cells : 0.0;
+  const double gt = sum_gt.total(), den = sum_rt.total() - r_mean * sum_t.total();
+  if (!std::isfinite(gt) || !std::isfinite(den)) throw NumericalError("BEM: step length became NaN or infinite");
   // No descent on I_c: the contact cells already touch the flat (t = 0), or under load control I_c
   // is a single cell (nothing moves without changing the load).
-  if (sum_gt == 0.0 || !(den > 0.0)) return 0.0;
-  return sum_gt / den;
+  if (gt == 0.0 || !(den > 0.0)) return 0.0;
+  return gt / den;
 }
 
 // Steps 7–9: move on I_c, project onto p ≥ 0, let penetrating free cells in with p = −τ' g.
-// Returns the number of cells whose status changed and adds the new Σ p to `sum`. (The restart
+// Returns whether a cell's status changed and sets `sum` to the new Σ p. (The restart
 // of step 9 is conjugate_factor's test.)
-std::size_t move_pressure(PkState& s, double tau, double overlap_tau, double& sum) {
-  std::size_t changed = 0;
-  sum = 0.0;
-  for (std::size_t i = 0; i < s.p.size(); ++i) {
-    if (s.active[i]) {
-      s.p[i] -= tau * s.t[i];
-      if (s.p[i] < 0.0) s.p[i] = 0.0, ++changed;
-    } else if (s.g[i] < 0.0) {
-      s.p[i] = -overlap_tau * s.g[i], ++changed;
-    }
-    sum += s.p[i];
-  }
-  return changed;
+bool move_pressure(PkState& s, double tau, double overlap_tau, double& sum) {
+  double* const p = s.p.data();
+  const double* const t = s.t.data();
+  const double* const gap = s.g.data();
+  Sum total;
+  using Mask = decltype(Pair{} > Pair{});
+  Mask changed_pair{};
+  bool changed_last = false;
+  for_cells(0, s.p.size(), [&](std::size_t i, auto tag) {
+    using T = decltype(tag);
+    const T zero = splat<T>(0.0);
+    const T pi = load<T>(p + i), gi = load<T>(gap + i);
+    const T moved = pi - tau * load<T>(t + i);
+    const auto in = pi > zero, leaves = zero > moved, enters = gi < zero;
+    const T kept = zero > moved ? zero : moved; // max(0, moved), NaN kept
+    const T next = in ? kept : (enters ? -overlap_tau * gi : pi);
+    store(p + i, next);
+    if constexpr (std::is_same_v<T, double>)
+      changed_last = changed_last || (in ? leaves : enters);
+    else
+      changed_pair |= in ? leaves : enters;
+    total.add(next);
+  });
+  sum = total.total();
+  return changed_last || changed_pair[0] != 0 || changed_pair[1] != 0;
 }
 
 // Step 10 (rescale to the load) fused with the update of u: when no cell changed status,
-// p_new = scale·(p − τ t) exactly, so u_new = scale·(u − τ r) and the iteration's only
-// convolution was K t; otherwise u is recomputed.
+// p_new = scale·(p − τ t) exactly, so u_new = scale·(u − τ r) (r = K t/E* from the FFT buffer)
+// and the iteration's only convolution was K t; otherwise u is recomputed.
 void rescale_and_update_displacement(Compliance& k, const PkProblem& pr, PkState& s, double scale, double tau,
                                      bool changed) {
   if (changed) {
     exact_displacement(k, pr, s, scale);
     return;
   }
-  s.contact_sum = 0.0, s.contact_count = 0;
-  for (std::size_t i = 0; i < s.p.size(); ++i) {
-    s.p[i] *= scale;
-    s.u[i] = scale * (s.u[i] - tau * s.r[i]);
-    if (s.p[i] > 0.0) s.contact_sum += pr.heights[i] - s.u[i], ++s.contact_count;
-  }
+  double* const p = s.p.data();
+  double* const u = s.u.data();
+  const double* const h = pr.heights.data();
+  const double inv = pr.inverse_modulus;
+  ContactSums sums;
+  k.buffer_blocks([&](std::size_t first, std::size_t count, const double* buf) {
+    for_cells(first, count, [&](std::size_t i, auto tag) {
+      using T = decltype(tag);
+      const T pi = load<T>(p + i) * scale;
+      const T ui = scale * (load<T>(u + i) - tau * (load<T>(buf + (i - first)) * inv));
+      store(p + i, pi);
+      store(u + i, ui);
+      sums.add(pi, load<T>(h + i), ui);
+    });
+  });
+  sums.store(s);
   s.u_exact = false;
 }
 
@@ -145,12 +291,16 @@ void restart_from_deepest_cell(Compliance& k, const PkProblem& pr, PkState& s) {
 
 } // namespace
 
-PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<double> initial_pressure) {
+PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<double> initial_pressure,
+                             PkWorkspace& work) {
   const std::size_t n = pr.heights.size();
   const auto [lo, hi] = std::minmax_element(pr.heights.begin(), pr.heights.end());
   const double height_range = *hi - *lo;
-  PkState s{std::move(initial_pressure), std::vector<double>(n),      std::vector<double>(n),
-            std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<unsigned char>(n, 0)};
+  // u and g are written before they are read; t enters the first direction as 0·t.
+  work.u.resize(n);
+  work.g.resize(n);
+  work.t.assign(n, 0.0);
+  PkState s{std::move(initial_pressure), work.u, work.g, work.t};
   if (pr.load_controlled) {
     double sum = 0.0;
     for (double v : s.p) sum += v;
@@ -172,23 +322,23 @@ PkResult solve_polonsky_keer(Compliance& k, const PkProblem& pr, std::vector<dou
         exact_displacement(k, pr, s);
         continue;
       }
-      return {std::move(s.p), std::move(s.u), z, iterations, residual, done};
+      return {std::move(s.p), s.u, z, iterations, residual, done};
     }
     ++iterations;
     const double tau = direction_and_step(k, pr, s, sums);
     if (tau == 0.0) { // only the overlap step can make progress
       std::fill(s.t.begin(), s.t.end(), 0.0);
-      std::fill(s.r.begin(), s.r.end(), 0.0);
+      k.buffer_blocks([](std::size_t, std::size_t count, double* buf) { std::fill(buf, buf + count, 0.0); });
     }
     double sum = 0.0;
-    const std::size_t changed = move_pressure(s, tau, tau == 0.0 ? self_step : tau, sum);
+    const bool changed = move_pressure(s, tau, tau == 0.0 ? self_step : tau, sum);
     s.restart = s.restart || tau == 0.0;
     if (pr.load_controlled && !(sum > 0.0)) {
       restart_from_deepest_cell(k, pr, s);
       continue;
     }
     const double scale = pr.load_controlled ? pr.pressure_sum / sum : 1.0;
-    rescale_and_update_displacement(k, pr, s, scale, tau, changed > 0);
+    rescale_and_update_displacement(k, pr, s, scale, tau, changed);
   }
 }
 

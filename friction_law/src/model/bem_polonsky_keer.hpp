@@ -20,16 +20,25 @@ struct PkProblem {
   int max_iterations;
 };
 
+// The solve's work arrays (displacement, gap, direction), kept between the solves of one BemSolver:
+// allocating and first touching them cost each 512² solve about a tenth of its time. (K t stays in
+// the compliance's FFT buffer.)
+struct PkWorkspace {
+  std::vector<double> u, g, t;
+};
+
 struct PkResult {
-  std::vector<double> pressure;     // p [Pa]
-  std::vector<double> displacement; // u = K p / E* [m], recomputed exactly at the end
-  double flat_height;               // z_f [m] (the load constraint's multiplier under load control)
+  std::vector<double> pressure;         // p [Pa]
+  std::span<const double> displacement; // u = K p / E* [m], recomputed exactly at the end (in the workspace)
+  double flat_height;                   // z_f [m] (the load constraint's multiplier under load control)
   int iterations;
   double residual;
   bool converged;
 };
 
 // initial_pressure: nx·ny values >= 0; under load control with a positive sum (it is rescaled).
-PkResult solve_polonsky_keer(Compliance& compliance, const PkProblem& problem, std::vector<double> initial_pressure);
+// The result's displacement lives in `work` until its next solve.
+PkResult solve_polonsky_keer(Compliance& compliance, const PkProblem& problem, std::vector<double> initial_pressure,
+                             PkWorkspace& work);
 
 } // namespace friction_law::model::detail
