@@ -9,3 +9,6 @@ endforeach()
 # The plugin benchmark calls the shared library's C API and FRIC, as a solver does.
 target_link_libraries(plugin_bench PRIVATE static_friction_plugin)
 target_compile_definitions(plugin_bench PRIVATE LAWS_DIR="${FRICTION_LAW_LAWS_DIR}")
+
+# The wisdom generator uses the library's internal FFT wrapper.
+target_include_directories(bem_fft_wisdom PRIVATE ${PROJECT_SOURCE_DIR}/friction_law/src/model)

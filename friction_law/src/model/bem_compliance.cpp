@@ -1,5 +1,7 @@
 #include "bem_compliance.hpp"
 
+#include "bem_fft_wisdom.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -26,7 +28,7 @@ double love_rectangle_displacement(double x, double y, double a, double b) {
 }
 
 Compliance::Compliance(std::size_t nx, std::size_t ny, double dx, double dy, bool periodic)
-    : nx_(nx), ny_(ny), periodic_(periodic), fft_(periodic ? nx : 2 * nx, periodic ? ny : 2 * ny) {
+    : nx_(nx), ny_(ny), periodic_(periodic), fft_(periodic ? nx : 2 * nx, periodic ? ny : 2 * ny, bem_fft_wisdom()) {
   if (periodic)
     build_periodic_kernel(dx, dy);
   else

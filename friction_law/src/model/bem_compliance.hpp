@@ -6,7 +6,8 @@
 //  * non-periodic DC-FFT (Liu, Wang & Liu, Wear 243, 2000): Love's displacement of a uniformly
 //    loaded dx × dy rectangle as influence coefficients, wrapped onto a 2nx × 2ny grid, and the
 //    pressure zero-padded to that grid, so the circular convolution equals the linear one.
-// The kernel's transform is computed once in the constructor.
+// The kernel's transform is computed once in the constructor; the FFT plans come from the
+// committed wisdom of bem_fft_wisdom.hpp where it covers the grid.
 #include "real_fft_2d.hpp"
 
 #include <cstddef>
@@ -82,7 +83,7 @@ private:
 
   std::size_t nx_, ny_;
   bool periodic_;
-  RealFft2d fft_;              // nx × ny (periodic) or 2nx × 2ny (padded)
+  RealFft2d fft_;              // nx × ny (periodic) or 2nx × 2ny (padded), planned from bem_fft_wisdom()
   std::vector<double> kernel_; // real half spectrum of K, including FFTW's 1/(count) normalisation
   double self_compliance_ = 0.0;
 };

@@ -2,8 +2,10 @@
 
 #include <fftw3.h>
 
+#include <array>
 #include <mutex>
 #include <new>
+#include <string>
 
 namespace friction_law::model::detail {
 namespace {
@@ -13,9 +15,18 @@ std::mutex& planner_mutex() {
   return m;
 }
 
+// The plan pair of a grid; a null plan on failure. Under the planner mutex.
+std::array<fftw_plan, 2> plan_pair(std::size_t nx, std::size_t ny, double* real, std::complex<double>* spectrum,
+                                   unsigned flags) {
+  auto* c = reinterpret_cast<fftw_complex*>(spectrum);
+  // Row-major with x fastest: FFTW's n0 is the slow (y) dimension.
+  return {fftw_plan_dft_r2c_2d(static_cast<int>(ny), static_cast<int>(nx), real, c, flags),
+          fftw_plan_dft_c2r_2d(static_cast<int>(ny), static_cast<int>(nx), c, real, flags)};
+}
+
 } // namespace
 
-RealFft2d::RealFft2d(std::size_t nx, std::size_t ny) : nx_(nx), ny_(ny) {
+RealFft2d::RealFft2d(std::size_t nx, std::size_t ny, const char* wisdom) : nx_(nx), ny_(ny) {
   const std::lock_guard lock(planner_mutex());
   real_ = static_cast<double*>(fftw_malloc(sizeof(double) * nx * ny));
   // std::complex<double> and fftw_complex are layout-compatible (FFTW manual §4.1.1).
@@ -25,10 +36,16 @@ RealFft2d::RealFft2d(std::size_t nx, std::size_t ny) : nx_(nx), ny_(ny) {
     fftw_free(spectrum_);
     throw std::bad_alloc();
   }
-  auto* c = reinterpret_cast<fftw_complex*>(spectrum_);
-  // Row-major with x fastest: FFTW's n0 is the slow (y) dimension.
-  forward_plan_ = fftw_plan_dft_r2c_2d(static_cast<int>(ny), static_cast<int>(nx), real_, c, FFTW_ESTIMATE);
-  backward_plan_ = fftw_plan_dft_c2r_2d(static_cast<int>(ny), static_cast<int>(nx), c, real_, FFTW_ESTIMATE);
+  // With wisdom, FFTW_ESTIMATE uses the plans FFTW_MEASURE found when it was made; only that wisdom
+  // is present while planning, so the plans depend on the string alone.
+  if (wisdom) {
+    fftw_forget_wisdom();
+    fftw_import_wisdom_from_string(wisdom);
+  }
+  const auto plans = plan_pair(nx, ny, real_, spectrum_, FFTW_ESTIMATE);
+  if (wisdom) fftw_forget_wisdom();
+  forward_plan_ = plans[0];
+  backward_plan_ = plans[1];
   if (!forward_plan_ || !backward_plan_) {
     if (forward_plan_) fftw_destroy_plan(static_cast<fftw_plan>(forward_plan_));
     if (backward_plan_) fftw_destroy_plan(static_cast<fftw_plan>(backward_plan_));
@@ -36,6 +53,31 @@ RealFft2d::RealFft2d(std::size_t nx, std::size_t ny) : nx_(nx), ny_(ny) {
     fftw_free(spectrum_);
     throw std::bad_alloc();
   }
+}
+
+std::string RealFft2d::measure_wisdom(std::span<const std::array<std::size_t, 2>> grids) {
+  const std::lock_guard lock(planner_mutex());
+  fftw_forget_wisdom();
+  for (const auto& [nx, ny] : grids) {
+    // The same allocation as the constructor's, so the wisdom matches its arrays' alignment.
+    auto* real = static_cast<double*>(fftw_malloc(sizeof(double) * nx * ny));
+    auto* spectrum = static_cast<std::complex<double>*>(fftw_malloc(sizeof(fftw_complex) * ny * (nx / 2 + 1)));
+    if (!real || !spectrum) {
+      fftw_free(real);
+      fftw_free(spectrum);
+      throw std::bad_alloc();
+    }
+    for (fftw_plan p : plan_pair(nx, ny, real, spectrum, FFTW_MEASURE))
+      if (p) fftw_destroy_plan(p);
+    fftw_free(real);
+    fftw_free(spectrum);
+  }
+  char* text = fftw_export_wisdom_to_string();
+  fftw_forget_wisdom();
+  if (!text) throw std::bad_alloc();
+  std::string out(text);
+  fftw_free(text);
+  return out;
 }
 
 RealFft2d::~RealFft2d() {

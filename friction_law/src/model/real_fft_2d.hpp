@@ -2,19 +2,30 @@
 // Internal: a 2D real-to-complex FFT pair on an nx × ny row-major grid (x fastest), backed by
 // FFTW. FFTW's planner is not thread-safe, so plan creation and destruction take a global
 // mutex; executing distinct plans concurrently is safe. FFTW_ESTIMATE keeps planning cheap and
-// deterministic (no timing measurements), so the same build gives bit-identical results.
+// deterministic (no timing measurements), so the same build gives bit-identical results. A pair
+// may instead take its plans from a fixed FFTW wisdom string (the BEM's, bem_fft_wisdom.hpp): plans
+// timed once and committed, so again the same in every run, and faster than FFTW_ESTIMATE's.
+#include <array>
 #include <complex>
 #include <cstddef>
 #include <span>
+#include <string>
 
 namespace friction_law::model::detail {
 
 class RealFft2d {
 public:
-  RealFft2d(std::size_t nx, std::size_t ny);
+  // wisdom: nullptr (FFTW_ESTIMATE), or wisdom as measure_wisdom gives it; FFTW_ESTIMATE plans a
+  // grid it does not cover. The wisdom is imported for this planning only (FFTW holds it globally:
+  // it is forgotten before and after, so no other plan ever sees it).
+  explicit RealFft2d(std::size_t nx, std::size_t ny, const char* wisdom = nullptr);
   ~RealFft2d();
   RealFft2d(const RealFft2d&) = delete;
   RealFft2d& operator=(const RealFft2d&) = delete;
+
+  // FFTW_MEASURE wisdom for the pairs of these nx × ny grids (FFTW's text form). Times transforms:
+  // for generating committed wisdom (scripts/bem_fft_wisdom.sh), never at run time.
+  static std::string measure_wisdom(std::span<const std::array<std::size_t, 2>> grids);
 
   std::size_t nx() const noexcept { return nx_; }
   std::size_t ny() const noexcept { return ny_; }
