@@ -6,7 +6,8 @@
 //  * non-periodic DC-FFT (Liu, Wang & Liu, Wear 243, 2000): Love's displacement of a uniformly
 //    loaded dx × dy rectangle as influence coefficients, wrapped onto a 2nx × 2ny grid, and the
 //    pressure zero-padded to that grid, so the circular convolution equals the linear one.
-// The kernel's transform is computed once in the constructor.
+// The kernel's transform is computed once in the constructor; the FFT plans come from the
+// committed wisdom of bem_fft_wisdom.hpp where it covers the grid.
 #include "real_fft_2d.hpp"
 
 #include <cstddef>
@@ -46,6 +47,34 @@ public:
       for (std::size_t i = 0; i < nx_; ++i) out(j * nx_ + i, real[j * mx + i]);
   }
 
+  // The same by blocks of consecutive cells, for passes written to vectorise: in(first, count, buffer)
+  // writes the input of cells first … first + count − 1 to buffer[0 … count), and out(first, count,
+  // buffer) reads K·in from there (for E* = 1). One block of nx·ny cells on a periodic grid, one per
+  // row on the padded grid. K·in stays in the buffer until the next apply: see buffer_blocks.
+  template <class In, class Out> [[gnu::always_inline]] void apply_blocks(In&& in, Out&& out) {
+    double* real = fft_.real().data();
+    const std::size_t mx = fft_.nx();
+    if (mx == nx_)
+      in(std::size_t{0}, size(), real);
+    else
+      for (std::size_t j = 0; j < ny_; ++j) in(j * nx_, nx_, real + j * mx);
+    convolve_buffer();
+    if (mx == nx_)
+      out(std::size_t{0}, size(), static_cast<const double*>(real));
+    else
+      for (std::size_t j = 0; j < ny_; ++j) out(j * nx_, nx_, static_cast<const double*>(real + j * mx));
+  }
+  // f(first, count, buffer) over the blocks of apply_blocks on the buffer as the last apply left it
+  // (K·in there, for E* = 1): read, or overwritten.
+  template <class F> [[gnu::always_inline]] void buffer_blocks(F&& f) {
+    double* real = fft_.real().data();
+    const std::size_t mx = fft_.nx();
+    if (mx == nx_)
+      f(std::size_t{0}, size(), real);
+    else
+      for (std::size_t j = 0; j < ny_; ++j) f(j * nx_, nx_, real + j * mx);
+  }
+
 private:
   void build_periodic_kernel(double dx, double dy);
   void build_love_kernel(double dx, double dy);
@@ -54,7 +83,7 @@ private:
 
   std::size_t nx_, ny_;
   bool periodic_;
-  RealFft2d fft_;              // nx × ny (periodic) or 2nx × 2ny (padded)
+  RealFft2d fft_;              // nx × ny (periodic) or 2nx × 2ny (padded), planned from bem_fft_wisdom()
   std::vector<double> kernel_; // real half spectrum of K, including FFTW's 1/(count) normalisation
   double self_compliance_ = 0.0;
 };
