@@ -121,16 +121,23 @@ class BadOptions(unittest.TestCase):
 
 
 class MidlineBlocks(unittest.TestCase):
+    @staticmethod
+    def write_run(folder, blocks):
+        """A run folder as calculix_deck.py and ccx leave it: mid-line nodes 7 and 9, the step end
+        times of a 16-step release, and a *NODE PRINT block (node 7 moved by `shift` in x, node 9
+        by -`shift` in y, mm) at each (time, shift) of `blocks`."""
+        with open(os.path.join(folder, "midline.csv"), "w") as f:
+            f.write("node,X,Y\n7,0.001,0.00035\n9,0.002,0.00035\n")
+        with open(os.path.join(folder, "deck.json"), "w") as f:
+            json.dump({"loaded_time": 1.0, "release_end_time": 17.0}, f)
+        with open(os.path.join(folder, "deck.dat"), "w") as f:
+            for time, shift in blocks:
+                f.write(" displacements (vx,vy,vz) for set MIDLINE and time  %g\n\n" % time)
+                f.write("         7  %g  0.0  0.0\n         9  0.0  %g  0.0\n" % (shift, -shift))
+
     def test_profiles_from_the_blocks_at_the_loaded_and_the_release_end_times(self):
         with tempfile.TemporaryDirectory() as tmp:
-            with open(os.path.join(tmp, "midline.csv"), "w") as f:
-                f.write("node,X,Y\n7,0.001,0.00035\n9,0.002,0.00035\n")
-            with open(os.path.join(tmp, "deck.json"), "w") as f:
-                json.dump({"loaded_time": 1.0, "release_end_time": 17.0}, f)
-            with open(os.path.join(tmp, "deck.dat"), "w") as f:
-                for time, shift in ((0.5, 9.0), (1.0, 1.0), (9.0, 9.0), (17.0, 2.0)):
-                    f.write(" displacements (vx,vy,vz) for set MIDLINE and time  %g\n\n" % time)
-                    f.write("         7  %g  0.0  0.0\n         9  0.0  %g  0.0\n" % (shift, -shift))
+            self.write_run(tmp, ((0.5, 9.0), (1.0, 1.0), (9.0, 9.0), (17.0, 2.0)))
             self.assertEqual(ccx_midline.extract(tmp), {"loaded": 1.0, "springback": 17.0})
             with open(os.path.join(tmp, "profile_loaded.csv")) as f:
                 loaded = f.read().split()
@@ -141,13 +148,7 @@ class MidlineBlocks(unittest.TestCase):
 
     def test_an_unfinished_release_gives_no_springback_profile(self):
         with tempfile.TemporaryDirectory() as tmp:
-            with open(os.path.join(tmp, "midline.csv"), "w") as f:
-                f.write("node,X,Y\n7,0.001,0.00035\n")
-            with open(os.path.join(tmp, "deck.json"), "w") as f:
-                json.dump({"loaded_time": 1.0, "release_end_time": 17.0}, f)
-            with open(os.path.join(tmp, "deck.dat"), "w") as f:
-                for time in (1.0, 9.0):
-                    f.write(" displacements (vx,vy,vz) for set MIDLINE and time  %g\n         7  0  0  0\n" % time)
+            self.write_run(tmp, ((1.0, 0.0), (9.0, 0.0)))
             self.assertEqual(ccx_midline.extract(tmp), {"loaded": 1.0, "springback": None})
 
 

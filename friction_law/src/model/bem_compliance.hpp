@@ -52,17 +52,11 @@ public:
   // buffer) reads K·in from there (for E* = 1). One block of nx·ny cells on a periodic grid, one per
   // row on the padded grid. K·in stays in the buffer until the next apply: see buffer_blocks.
   template <class In, class Out> [[gnu::always_inline]] void apply_blocks(In&& in, Out&& out) {
-    double* real = fft_.real().data();
-    const std::size_t mx = fft_.nx();
-    if (mx == nx_)
-      in(std::size_t{0}, size(), real);
-    else
-      for (std::size_t j = 0; j < ny_; ++j) in(j * nx_, nx_, real + j * mx);
+    buffer_blocks(in);
     convolve_buffer();
-    if (mx == nx_)
-      out(std::size_t{0}, size(), static_cast<const double*>(real));
-    else
-      for (std::size_t j = 0; j < ny_; ++j) out(j * nx_, nx_, static_cast<const double*>(real + j * mx));
+    buffer_blocks([&](std::size_t first, std::size_t count, double* buffer) {
+      out(first, count, static_cast<const double*>(buffer));
+    });
   }
   // f(first, count, buffer) over the blocks of apply_blocks on the buffer as the last apply left it
   // (K·in there, for E* = 1): read, or overwritten.
