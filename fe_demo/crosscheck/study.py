@@ -48,6 +48,8 @@ CASES = {
     "coulomb_0.3_pad_CPE8": ["--pad-element", "CPE8"],
     "coulomb_0.3_steps_112": ["--steps", "112"],
     "coulomb_0.3_pad_CPE8_steps_112": ["--pad-element", "CPE8", "--steps", "112"],
+    "coulomb_0.3_steps_224": ["--steps", "224"],
+    "coulomb_0.3_stroke_25_steps_112": ["--stroke", "25e-3", "--steps", "112"],
     "coulomb_0.3_stroke_25_pad_CPE8": ["--stroke", "25e-3", "--pad-element", "CPE8"],
 }
 # The demo's runs (--set overrides, paths relative to the repository root): the two baselines and
@@ -84,6 +86,7 @@ for pad_mu, stroke in (("0.3", []), ("0.3", STROKE_25), ("0.1", STROKE_25)):
     DEMO_CASES[name] = ["Deformable contact/Friction/law=" + CONSTANT_STICK % pad_mu,
                         "Rigid contact/Friction/law=" + CONSTANT_STICK % "0.1",
                         "Deformable contact/Friction/delta_min=2.5e-7", "Rigid contact/Friction/delta_min=2.5e-7"] + stroke
+DEMO_CASES["coulomb_0.3_constant_stick_steps_224"] = DEMO_CASES["coulomb_0.3_constant_stick"] + ["Loading/Stage 1/steps=224"]
 # The pad's volumetric term at the Gauss points (as CalculiX's fully integrated CPE8) instead of on
 # the element mean of J.
 DEMO_CASES["coulomb_0.3_constant_stick_pad_full_integration"] = DEMO_CASES["coulomb_0.3_constant_stick"] + [
