@@ -50,6 +50,9 @@ CASES = {
     "coulomb_0.3_pad_CPE8_steps_112": ["--pad-element", "CPE8", "--steps", "112"],
     "coulomb_0.3_steps_224": ["--steps", "224"],
     "coulomb_0.3_stroke_25_steps_112": ["--stroke", "25e-3", "--steps", "112"],
+    # Where the increment dependence sits: the strip-pad pair frictionless (the punch keeps 0.1).
+    "frictionless_stroke_25": ["--pad-friction", "0", "--stroke", "25e-3"],
+    "frictionless_stroke_25_steps_112": ["--pad-friction", "0", "--stroke", "25e-3", "--steps", "112"],
     "coulomb_0.3_stroke_25_pad_CPE8": ["--stroke", "25e-3", "--pad-element", "CPE8"],
 }
 # The demo's runs (--set overrides, paths relative to the repository root): the two baselines and
@@ -70,6 +73,7 @@ DEMO_CASES = {
     "coulomb_0.3_stroke_25_delta_min_x10": [LAW + "coulomb_0.3.json", "Loading/Stage 1/tool displacement=0, -25e-3",
                                             "Loading/Stage 1/steps=100"] + SOFT_STICK,
 }
+DEMO_CASES["frictionless_stroke_25"] = ["Deformable contact/Friction/law=none"] + DEMO_CASES["coulomb_0.3_stroke_25"][1:]
 DEMO_CASES["coulomb_0.1_stroke_25_delta_min_x10"] = DEMO_CASES["coulomb_0.1_stroke_25"] + SOFT_STICK
 # The deck's constant stick slope (0.3 x 2 MPa / 2.5 um) matched at the contact's highest and lowest
 # pressure, 28 and 10 MPa, instead of 20 MPa: delta_min = 35 and 12.5 um.
