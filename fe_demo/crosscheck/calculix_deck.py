@@ -242,6 +242,31 @@ def write_softened_release(out, args):
             out.write("*END STEP\n")
 
 
+def write_single_step_release(out, args, pairs):
+    """The other releases, each one *STEP (docs/fe-demo-calculix.md, "The release"): the contact
+    pairs (slave, master) removed, also the pad and punch elements, or the tools moved away with
+    friction on or off; the strip held by its mid-line node on the axis in y."""
+    out.write("*STEP, NLGEOM, INC=1000\n*STATIC\n%.6g, 1., 1e-6, %.6g\n" % (args.release_increment, args.release_increment))
+    if args.release == "separate-frictionless":
+        # The demo's release has friction off: ccx cannot remove a face-to-face pair, so its
+        # coefficient goes to 1e-4 (*CHANGE FRICTION) while the tools leave the strip.
+        for name, mu in (("STRIP_PAD", args.pad_friction), ("STRIP_PUNCH", args.punch_friction)):
+            out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n1e-4, %.6g\n" % (name, stick_slope(args, mu)))
+    if args.release in ("separate-tools", "separate-frictionless"):
+        # The punch goes back up past its start and the container floor down by more than the
+        # pad's depth: the tools leave the pinned strip gradually.
+        out.write("*BOUNDARY\nPUNCHN, 1, 1, 0.\nPUNCHN, 2, 2, 5.\nFLOOR, 2, 2, -60.\n")
+    else:
+        out.write("*MODEL CHANGE, TYPE=CONTACT PAIR, REMOVE\n")
+        for slave, master in pairs:
+            out.write("%s, %s\n" % (slave, master))
+    if args.release == "remove-tools":
+        # ccx 2.20 keeps generating face-to-face contact elements after the pairs are removed;
+        # without the pad and punch elements nothing is left to touch the strip.
+        out.write("*MODEL CHANGE, TYPE=ELEMENT, REMOVE\nPAD\nPUNCH\n")
+    out.write("*BOUNDARY, FIXED\nPIN, 2, 2\n")
+
+
 def stick_slope(args, mu, pressure=None):
     """CalculiX's stick slope [MPa/mm]: the demo's tau_s / delta_min with tau_s = mu p is
     pressure-proportional, CalculiX's is a constant, matched at `pressure` (--stick-pressure)."""
@@ -324,28 +349,8 @@ def write_deck(args, out_dir):
                   "** the axis in y.\n" % args.release)
         if args.release == "soften":
             write_softened_release(out, args)
-            out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
-            os.replace(path + ".tmp", path)
-            return finish(args, out_dir, path, xy, midline)
-        out.write("*STEP, NLGEOM, INC=1000\n*STATIC\n%.6g, 1., 1e-6, %.6g\n" % (args.release_increment, args.release_increment))
-        if args.release == "separate-frictionless":
-            # The demo's release has friction off: ccx cannot remove a face-to-face pair, so its
-            # coefficient goes to 1e-4 (*CHANGE FRICTION) while the tools leave the strip.
-            for name, mu in (("STRIP_PAD", args.pad_friction), ("STRIP_PUNCH", args.punch_friction)):
-                out.write("*CHANGE FRICTION, INTERACTION=%s\n*FRICTION\n1e-4, %.6g\n" % (name, stick_slope(args, mu)))
-        if args.release in ("separate-tools", "separate-frictionless"):
-            # The punch goes back up past its start and the container floor down by more than the
-            # pad's depth: the tools leave the pinned strip gradually.
-            out.write("*BOUNDARY\nPUNCHN, 1, 1, 0.\nPUNCHN, 2, 2, 5.\nFLOOR, 2, 2, -60.\n")
         else:
-            out.write("*MODEL CHANGE, TYPE=CONTACT PAIR, REMOVE\n")
-            for _, slave, master in pairs:
-                out.write("%s, %s\n" % (slave, master))
-        if args.release == "remove-tools":
-            # ccx 2.20 keeps generating face-to-face contact elements after the pairs are removed;
-            # without the pad and punch elements nothing is left to touch the strip.
-            out.write("*MODEL CHANGE, TYPE=ELEMENT, REMOVE\nPAD\nPUNCH\n")
-        out.write("*BOUNDARY, FIXED\nPIN, 2, 2\n")
+            write_single_step_release(out, args, [(slave, master) for _, slave, master in pairs])
         out.write("*NODE PRINT, NSET=MIDLINE\nU\n*END STEP\n")
     os.replace(path + ".tmp", path)
     return finish(args, out_dir, path, xy, midline)
