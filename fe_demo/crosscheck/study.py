@@ -60,20 +60,18 @@ CASES = {
 # (delta_min x 10 on both pairs), and the release in 4 steps instead of 16.
 LAW = "Deformable contact/Friction/law=friction_law/laws/"
 SOFT_STICK = ["Deformable contact/Friction/delta_min=2.5e-5", "Rigid contact/Friction/delta_min=2.5e-5"]
+STROKE_25 = ["Loading/Stage 1/tool displacement=0, -25e-3", "Loading/Stage 1/steps=100"]
 DEMO_CASES = {
     "coulomb_0.3": [LAW + "coulomb_0.3.json"],
     "coulomb_0.1": [LAW + "coulomb_0.1_metal.json"],
     "coulomb_0.3_delta_min_x10": [LAW + "coulomb_0.3.json"] + SOFT_STICK,
     "coulomb_0.1_delta_min_x10": [LAW + "coulomb_0.1_metal.json"] + SOFT_STICK,
     "coulomb_0.3_release_steps_4": [LAW + "coulomb_0.3.json", "Loading/release steps=4"],
-    "coulomb_0.3_stroke_25": [LAW + "coulomb_0.3.json", "Loading/Stage 1/tool displacement=0, -25e-3",
-                              "Loading/Stage 1/steps=100"],
-    "coulomb_0.1_stroke_25": [LAW + "coulomb_0.1_metal.json", "Loading/Stage 1/tool displacement=0, -25e-3",
-                              "Loading/Stage 1/steps=100"],
-    "coulomb_0.3_stroke_25_delta_min_x10": [LAW + "coulomb_0.3.json", "Loading/Stage 1/tool displacement=0, -25e-3",
-                                            "Loading/Stage 1/steps=100"] + SOFT_STICK,
+    "coulomb_0.3_stroke_25": [LAW + "coulomb_0.3.json"] + STROKE_25,
+    "coulomb_0.1_stroke_25": [LAW + "coulomb_0.1_metal.json"] + STROKE_25,
+    "coulomb_0.3_stroke_25_delta_min_x10": [LAW + "coulomb_0.3.json"] + STROKE_25 + SOFT_STICK,
 }
-DEMO_CASES["frictionless_stroke_25"] = ["Deformable contact/Friction/law=none"] + DEMO_CASES["coulomb_0.3_stroke_25"][1:]
+DEMO_CASES["frictionless_stroke_25"] = ["Deformable contact/Friction/law=none"] + STROKE_25
 DEMO_CASES["coulomb_0.1_stroke_25_delta_min_x10"] = DEMO_CASES["coulomb_0.1_stroke_25"] + SOFT_STICK
 # The deck's constant stick slope (0.3 x 2 MPa / 2.5 um) matched at the contact's highest and lowest
 # pressure, 28 and 10 MPa, instead of 20 MPa: delta_min = 35 and 12.5 um.
@@ -84,7 +82,6 @@ for delta_min in ("3.5e-5", "1.25e-5"):
 # stiffness (fe_demo/crosscheck/laws: delta_l proportional to p_n) on both pairs, delta_min 0.25 um
 # so that the floor acts only below 0.2 MPa.
 CONSTANT_STICK = "fe_demo/crosscheck/laws/coulomb_%s_constant_stick.json"
-STROKE_25 = ["Loading/Stage 1/tool displacement=0, -25e-3", "Loading/Stage 1/steps=100"]
 for pad_mu, stroke in (("0.3", []), ("0.3", STROKE_25), ("0.1", STROKE_25)):
     name = "coulomb_%s%s_constant_stick" % (pad_mu, "_stroke_25" if stroke else "")
     DEMO_CASES[name] = ["Deformable contact/Friction/law=" + CONSTANT_STICK % pad_mu,
