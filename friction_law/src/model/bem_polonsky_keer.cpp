@@ -238,7 +238,7 @@ bool move_pressure(PkState& s, double tau, double overlap_tau, double& sum) {
     const T pi = load<T>(p + i), gi = load<T>(gap + i);
     const T moved = pi - tau * load<T>(t + i);
     const auto in = pi > zero, leaves = zero > moved, enters = gi < zero;
-    const T kept = zero > moved ? zero : moved; // max(0, moved), NaN kept
+    const T kept = leaves ? zero : moved; // max(0, moved), NaN kept
     const T next = in ? kept : (enters ? -overlap_tau * gi : pi);
     store(p + i, next);
     if constexpr (std::is_same_v<T, double>)

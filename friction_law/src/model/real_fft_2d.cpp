@@ -24,18 +24,25 @@ std::array<fftw_plan, 2> plan_pair(std::size_t nx, std::size_t ny, double* real,
           fftw_plan_dft_c2r_2d(static_cast<int>(ny), static_cast<int>(nx), c, real, flags)};
 }
 
+// The real and the half-spectrum arrays of an nx × ny pair, from fftw_malloc (the alignment FFTW's
+// plans and wisdom assume); std::complex<double> and fftw_complex are layout-compatible (FFTW
+// manual §4.1.1). Both or neither: throws std::bad_alloc.
+void allocate_pair(std::size_t nx, std::size_t ny, double*& real, std::complex<double>*& spectrum) {
+  real = static_cast<double*>(fftw_malloc(sizeof(double) * nx * ny));
+  spectrum = static_cast<std::complex<double>*>(fftw_malloc(sizeof(fftw_complex) * ny * (nx / 2 + 1)));
+  if (!real || !spectrum) {
+    fftw_free(real);
+    fftw_free(spectrum);
+    real = nullptr, spectrum = nullptr;
+    throw std::bad_alloc();
+  }
+}
+
 } // namespace
 
 RealFft2d::RealFft2d(std::size_t nx, std::size_t ny, const char* wisdom) : nx_(nx), ny_(ny) {
   const std::lock_guard lock(planner_mutex());
-  real_ = static_cast<double*>(fftw_malloc(sizeof(double) * nx * ny));
-  // std::complex<double> and fftw_complex are layout-compatible (FFTW manual §4.1.1).
-  spectrum_ = static_cast<std::complex<double>*>(fftw_malloc(sizeof(fftw_complex) * ny * nx_half()));
-  if (!real_ || !spectrum_) {
-    fftw_free(real_);
-    fftw_free(spectrum_);
-    throw std::bad_alloc();
-  }
+  allocate_pair(nx, ny, real_, spectrum_);
   // With wisdom, FFTW_ESTIMATE uses the plans FFTW_MEASURE found when it was made; only that wisdom
   // is present while planning, so the plans depend on the string alone.
   if (wisdom) {
@@ -59,14 +66,10 @@ std::string RealFft2d::measure_wisdom(std::span<const std::array<std::size_t, 2>
   const std::lock_guard lock(planner_mutex());
   fftw_forget_wisdom();
   for (const auto& [nx, ny] : grids) {
-    // The same allocation as the constructor's, so the wisdom matches its arrays' alignment.
-    auto* real = static_cast<double*>(fftw_malloc(sizeof(double) * nx * ny));
-    auto* spectrum = static_cast<std::complex<double>*>(fftw_malloc(sizeof(fftw_complex) * ny * (nx / 2 + 1)));
-    if (!real || !spectrum) {
-      fftw_free(real);
-      fftw_free(spectrum);
-      throw std::bad_alloc();
-    }
+    // The constructor's allocation, so the wisdom matches its arrays' alignment.
+    double* real = nullptr;
+    std::complex<double>* spectrum = nullptr;
+    allocate_pair(nx, ny, real, spectrum);
     for (fftw_plan p : plan_pair(nx, ny, real, spectrum, FFTW_MEASURE))
       if (p) fftw_destroy_plan(p);
     fftw_free(real);
